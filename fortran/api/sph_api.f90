@@ -1,0 +1,247 @@
+! The only file f2py reads: plain subroutines with C-typed scalars and 1-D arrays.
+! Each one copies its arguments into the core's derived types, calls the core, and
+! copies results back. Particles come back in cell order, with `id` permuted along.
+
+subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
+                   kernel, h, c0, rho0, gamma, gravity_x, gravity_y, alpha, &
+                   diffusion, delta, reinit, reinit_every, cfl, force_cfl, &
+                   box_lo_x, box_lo_y, box_hi_x, box_hi_y, periodic_x, periodic_y, &
+                   motion_law, motion_params, n_table, table_t, table_q, &
+                   n_probes, probe_kind, probe_x, probe_y, probe_param, probe_interval, &
+                   max_samples, sample_times, sample_values, &
+                   t, step, steps_since_reinit, next_probe_time, t_target, &
+                   n_steps, dt_min, dt_max, dt_sum, n_samples, status, failed_id)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT
+    use sph_particles, only: particle_state_t, allocate_state
+    use sph_cell_list, only: cell_list_t, allocate_cell_list
+    use sph_kernels, only: kernel_support_factor, kernel_is_valid
+    use sph_motion, only: motion_t, motion_is_valid
+    use sph_probes, only: probe_set_t, probe_kind_is_valid
+    use sph_integrator, only: run_clock_t, run_report_t, advance_to, cell_skin
+    implicit none
+    integer(c_int), intent(in) :: n
+    real(c_double), intent(inout) :: x(n), y(n), u(n), v(n), rho(n), p(n), m(n)
+    real(c_double), intent(inout) :: x_ref(n), y_ref(n)
+    integer(c_int), intent(inout) :: kind(n), id(n)
+    integer(c_int), intent(in) :: kernel, diffusion, reinit, reinit_every
+    real(c_double), intent(in) :: h, c0, rho0, gamma, gravity_x, gravity_y, alpha, delta
+    real(c_double), intent(in) :: cfl, force_cfl
+    real(c_double), intent(in) :: box_lo_x, box_lo_y, box_hi_x, box_hi_y
+    integer(c_int), intent(in) :: periodic_x, periodic_y
+    integer(c_int), intent(in) :: motion_law, n_table
+    real(c_double), intent(in) :: motion_params(12), table_t(n_table), table_q(3 * n_table)
+    integer(c_int), intent(in) :: n_probes, max_samples
+    integer(c_int), intent(in) :: probe_kind(n_probes)
+    real(c_double), intent(in) :: probe_x(n_probes), probe_y(n_probes), probe_param(n_probes)
+    real(c_double), intent(in) :: probe_interval
+    real(c_double), intent(inout) :: sample_times(max_samples)
+    real(c_double), intent(inout) :: sample_values(n_probes * max_samples)
+    real(c_double), intent(inout) :: t, next_probe_time
+    integer(c_int), intent(inout) :: step, steps_since_reinit
+    real(c_double), intent(in) :: t_target
+    integer(c_int), intent(out) :: n_steps, n_samples, status, failed_id
+    real(c_double), intent(out) :: dt_min, dt_max, dt_sum
+    !f2py integer, intent(hide), depend(x) :: n = len(x)
+    !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
+    !f2py integer, intent(hide), depend(probe_kind) :: n_probes = len(probe_kind)
+    !f2py integer, intent(hide), depend(sample_times) :: max_samples = len(sample_times)
+    !f2py threadsafe
+
+    type(particle_state_t) :: state
+    type(cell_list_t) :: cells
+    type(scheme_t) :: scheme
+    type(motion_t) :: motion
+    type(probe_set_t) :: probes
+    type(run_clock_t) :: clock
+    type(run_report_t) :: report
+    integer :: cell_status
+
+    n_steps = 0
+    n_samples = 0
+    failed_id = -1
+    dt_min = 0.0_c_double
+    dt_max = 0.0_c_double
+    dt_sum = 0.0_c_double
+    status = STATUS_INVALID_INPUT
+    if (.not. kernel_is_valid(kernel) .or. h <= 0 .or. c0 <= 0 .or. n < 1) return
+    if (cfl <= 0 .or. force_cfl <= 0 .or. reinit_every < 1) return
+    if (n_probes > 0 .and. probe_interval <= 0) return
+    if (n_probes > 0) then
+        if (.not. all(probe_kind_is_valid(probe_kind))) return
+    end if
+
+    scheme%kernel = kernel
+    scheme%h = h
+    scheme%c0 = c0
+    scheme%rho0 = rho0
+    scheme%gamma = gamma
+    scheme%gravity = [gravity_x, gravity_y]
+    scheme%alpha = alpha
+    scheme%diffusion = diffusion
+    scheme%delta = delta
+    scheme%reinit = reinit
+    scheme%reinit_every = reinit_every
+    scheme%cfl = cfl
+    scheme%force_cfl = force_cfl
+
+    motion%law = motion_law
+    motion%pivot = motion_params(1:2)
+    motion%ramp_time = motion_params(3)
+    motion%amplitude = motion_params(4:6)
+    motion%omega = motion_params(7:9)
+    motion%phase = motion_params(10:12)
+    allocate (motion%table_t(n_table), motion%table_q(3, n_table))
+    motion%table_t = table_t
+    motion%table_q = reshape(table_q, [3, n_table])
+    if (.not. motion_is_valid(motion)) return
+
+    probes%n = n_probes
+    probes%kind = probe_kind
+    probes%x = probe_x
+    probes%y = probe_y
+    probes%param = probe_param
+    probes%interval = probe_interval
+    probes%capacity = max_samples
+    allocate (probes%times(max_samples), probes%values(n_probes, max_samples))
+
+    call allocate_state(state, n)
+    state%x = x
+    state%y = y
+    state%u = u
+    state%v = v
+    state%rho = rho
+    state%p = p
+    state%m = m
+    state%x_ref = x_ref
+    state%y_ref = y_ref
+    state%kind = kind
+    state%id = id
+
+    call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h + cell_skin(scheme), &
+                            [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], &
+                            [periodic_x /= 0, periodic_y /= 0], cell_status)
+    if (cell_status /= 0) return
+
+    clock%t = t
+    clock%step = step
+    clock%steps_since_reinit = steps_since_reinit
+    clock%next_probe_time = next_probe_time
+    call advance_to(state, cells, scheme, motion, probes, clock, t_target, report)
+
+    x = state%x
+    y = state%y
+    u = state%u
+    v = state%v
+    rho = state%rho
+    p = state%p
+    m = state%m
+    x_ref = state%x_ref
+    y_ref = state%y_ref
+    kind = state%kind
+    id = state%id
+    t = clock%t
+    step = clock%step
+    steps_since_reinit = clock%steps_since_reinit
+    next_probe_time = clock%next_probe_time
+    n_samples = probes%n_samples
+    sample_times(1:n_samples) = probes%times(1:n_samples)
+    sample_values(1:n_probes * n_samples) = reshape(probes%values(:, 1:n_samples), &
+                                                    [n_probes * n_samples])
+    n_steps = report%n_steps
+    dt_min = report%dt_min
+    dt_max = report%dt_max
+    dt_sum = report%dt_sum
+    status = report%status
+    failed_id = report%failed_id
+end subroutine advance
+
+subroutine max_threads(n_threads)
+    use, intrinsic :: iso_c_binding, only: c_int
+    !$ use omp_lib, only: omp_get_max_threads
+    implicit none
+    integer(c_int), intent(out) :: n_threads
+    n_threads = 1
+    !$ n_threads = omp_get_max_threads()
+end subroutine max_threads
+
+subroutine set_threads(n_threads)
+    use, intrinsic :: iso_c_binding, only: c_int
+    !$ use omp_lib, only: omp_set_num_threads
+    implicit none
+    integer(c_int), intent(in) :: n_threads
+    !$ call omp_set_num_threads(n_threads)
+end subroutine set_threads
+
+subroutine kernel_samples(n, kernel, h, r, w, f)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_kernels, only: kernel_value, kernel_gradient_factor
+    implicit none
+    integer(c_int), intent(in) :: n, kernel
+    real(c_double), intent(in) :: h, r(n)
+    real(c_double), intent(out) :: w(n), f(n)
+    !f2py integer, intent(hide), depend(r) :: n = len(r)
+    integer :: k
+    do k = 1, n
+        w(k) = kernel_value(kernel, r(k), h)
+        f(k) = kernel_gradient_factor(kernel, r(k), h)
+    end do
+end subroutine kernel_samples
+
+subroutine eos_pressure(n, rho, rho0, c0, gamma, p)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_eos, only: tait_pressure
+    implicit none
+    integer(c_int), intent(in) :: n
+    real(c_double), intent(in) :: rho(n), rho0, c0, gamma
+    real(c_double), intent(out) :: p(n)
+    !f2py integer, intent(hide), depend(rho) :: n = len(rho)
+    p = tait_pressure(rho, rho0, c0, gamma)
+end subroutine eos_pressure
+
+subroutine eos_density(n, p, rho0, c0, gamma, rho)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_eos, only: tait_density
+    implicit none
+    integer(c_int), intent(in) :: n
+    real(c_double), intent(in) :: p(n), rho0, c0, gamma
+    real(c_double), intent(out) :: rho(n)
+    !f2py integer, intent(hide), depend(p) :: n = len(p)
+    rho = tait_density(p, rho0, c0, gamma)
+end subroutine eos_density
+
+! Neighbours within `radius` of every particle, through the cell list: their count
+! and the sum of their indices (1-based, input order), for checks against brute force.
+subroutine neighbour_census(n, x, y, radius, box_lo_x, box_lo_y, box_hi_x, box_hi_y, &
+                            periodic_x, periodic_y, counts, index_sums, status)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_diagnostics, only: count_neighbours
+    implicit none
+    integer(c_int), intent(in) :: n, periodic_x, periodic_y
+    real(c_double), intent(in) :: x(n), y(n), radius
+    real(c_double), intent(in) :: box_lo_x, box_lo_y, box_hi_x, box_hi_y
+    integer(c_int), intent(out) :: counts(n), status
+    real(c_double), intent(out) :: index_sums(n)
+    !f2py integer, intent(hide), depend(x) :: n = len(x)
+    call count_neighbours(x, y, radius, [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], &
+                          [periodic_x /= 0, periodic_y /= 0], counts, index_sums, status)
+end subroutine neighbour_census
+
+! Per particle: sum_j V_j grad_i W_ij and the matrix sum_j V_j grad_i W_ij (x) (x_j - x_i),
+! in input order (all particles as neighbours).
+subroutine kernel_moments(n, kernel, h, x, y, volume, box_lo_x, box_lo_y, box_hi_x, &
+                          box_hi_y, periodic_x, periodic_y, gradient_x, gradient_y, &
+                          m11, m12, m21, m22, status)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_diagnostics, only: gradient_moments
+    implicit none
+    integer(c_int), intent(in) :: n, kernel, periodic_x, periodic_y
+    real(c_double), intent(in) :: h, x(n), y(n), volume(n)
+    real(c_double), intent(in) :: box_lo_x, box_lo_y, box_hi_x, box_hi_y
+    real(c_double), intent(out) :: gradient_x(n), gradient_y(n), m11(n), m12(n), m21(n), m22(n)
+    integer(c_int), intent(out) :: status
+    !f2py integer, intent(hide), depend(x) :: n = len(x)
+    call gradient_moments(kernel, h, x, y, volume, [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], &
+                          [periodic_x /= 0, periodic_y /= 0], gradient_x, gradient_y, &
+                          m11, m12, m21, m22, status)
+end subroutine kernel_moments

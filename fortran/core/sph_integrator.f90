@@ -1,0 +1,237 @@
+!> Modified-Euler (predictor-corrector) time stepping with the adaptive step of
+!> SPEC section 3. advance_to runs the whole step loop: sort, boundary motion,
+!> density filter and probes at their own intervals, and a check of every step that
+!> restores the last good state and returns a status instead of stopping.
+module sph_integrator
+    use sph_kinds, only: wp
+    use sph_scheme, only: scheme_t, REINIT_OFF, STATUS_OK, STATUS_NON_FINITE, &
+                          STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN
+    use sph_particles, only: particle_state_t, permute_state
+    use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic
+    use sph_rates, only: compute_rates, update_fluid_pressure
+    use sph_motion, only: motion_t, move_bodies
+    use sph_density_filter, only: filter_density
+    use sph_probes, only: probe_set_t, sample_probes
+    implicit none
+    private
+
+    public :: run_clock_t, run_report_t, advance_to, sort_particles, cell_skin
+
+    !> Everything besides the particles that a restart needs to continue exactly.
+    type :: run_clock_t
+        real(wp) :: t = 0.0_wp
+        integer :: step = 0
+        integer :: steps_since_reinit = 0
+        real(wp) :: next_probe_time = 0.0_wp
+    end type run_clock_t
+
+    type :: run_report_t
+        integer :: status = STATUS_OK
+        integer :: n_steps = 0
+        real(wp) :: dt_min = huge(1.0_wp), dt_max = 0.0_wp, dt_sum = 0.0_wp
+        integer :: failed_id = -1        ! particle id that triggered a failure
+    end type run_report_t
+
+contains
+
+    !> Extra search radius so that one cell sort per step serves both evaluations:
+    !> between the sort and the corrector's evaluation a particle moves at most
+    !> (dt/2) max|u| < cfl h / 2, so a pair closes in by less than cfl h.
+    pure real(wp) function cell_skin(scheme)
+        type(scheme_t), intent(in) :: scheme
+        cell_skin = 1.1_wp * scheme%cfl * scheme%h
+    end function cell_skin
+
+    subroutine sort_particles(state, cells, status)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(inout) :: cells
+        integer, intent(out) :: status
+        call wrap_periodic(cells, state%x, state%y)
+        call sort_into_cells(cells, state%x, state%y, status)
+        if (status /= 0) return
+        call permute_state(state, cells%order)
+    end subroutine sort_particles
+
+    subroutine advance_to(state, cells, scheme, motion, probes, clock, t_target, report)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(inout) :: cells
+        type(scheme_t), intent(in) :: scheme
+        type(motion_t), intent(in) :: motion
+        type(probe_set_t), intent(inout) :: probes
+        type(run_clock_t), intent(inout) :: clock
+        real(wp), intent(in) :: t_target
+        type(run_report_t), intent(out) :: report
+        real(wp) :: dt, dt_floor, max_acceleration, max_speed
+        integer :: sort_status, bad
+
+        dt_floor = scheme%dt_collapse_ratio * scheme%cfl * scheme%h / scheme%c0
+        do
+            call move_bodies(state, motion, clock%t)
+            call sort_particles(state, cells, sort_status)
+            if (sort_status /= 0) then
+                report%status = STATUS_LEFT_DOMAIN
+                return
+            end if
+            if (scheme%reinit /= REINIT_OFF .and. &
+                clock%steps_since_reinit >= scheme%reinit_every) then
+                call filter_density(state, cells, scheme)
+                clock%steps_since_reinit = 0
+            end if
+            if (probes%n > 0 .and. clock%t >= clock%next_probe_time) then
+                call update_fluid_pressure(state, scheme)
+                call sample_probes(probes, state, cells, scheme, clock%t)
+                do while (clock%next_probe_time <= clock%t)
+                    clock%next_probe_time = clock%next_probe_time + probes%interval
+                end do
+            end if
+            if (clock%t >= t_target) exit
+
+            call compute_rates(state, cells, scheme, max_acceleration)
+            max_speed = fastest_particle(state)
+            dt = scheme%cfl * scheme%h / (scheme%c0 + max_speed)
+            if (max_acceleration > 0.0_wp) &
+                dt = min(dt, scheme%force_cfl * sqrt(scheme%h / max_acceleration))
+            if (.not. (dt >= dt_floor)) then          ! also catches NaN
+                report%status = STATUS_DT_COLLAPSE
+                report%failed_id = -1
+                return
+            end if
+            if (clock%t + dt * (1.0_wp + 1.0e-9_wp) >= t_target) dt = t_target - clock%t
+
+            call save_old_state(state)
+            call predict(state, 0.5_wp * dt)
+            call move_bodies(state, motion, clock%t + 0.5_wp * dt)
+            call compute_rates(state, cells, scheme, max_acceleration)
+            call correct(state, dt)
+
+            bad = first_bad_particle(state, cells, report%status)
+            if (bad > 0) then
+                report%failed_id = state%id(bad)
+                call restore_old_state(state)
+                call move_bodies(state, motion, clock%t)
+                return
+            end if
+            if (clock%t + dt >= t_target) then
+                clock%t = t_target
+            else
+                clock%t = clock%t + dt
+            end if
+            clock%step = clock%step + 1
+            clock%steps_since_reinit = clock%steps_since_reinit + 1
+            report%n_steps = report%n_steps + 1
+            report%dt_min = min(report%dt_min, dt)
+            report%dt_max = max(report%dt_max, dt)
+            report%dt_sum = report%dt_sum + dt
+        end do
+    end subroutine advance_to
+
+    !> Largest speed among particles that move: fluid and bodies.
+    real(wp) function fastest_particle(state) result(max_speed)
+        type(particle_state_t), intent(in) :: state
+        integer :: k, i
+        max_speed = 0.0_wp
+        !$omp parallel do default(none) shared(state) private(k, i) &
+        !$omp reduction(max: max_speed) schedule(static)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            max_speed = max(max_speed, state%u(i)**2 + state%v(i)**2)
+        end do
+        !$omp end parallel do
+        do k = 1, state%n_body
+            i = state%body_index(k)
+            max_speed = max(max_speed, state%u(i)**2 + state%v(i)**2)
+        end do
+        max_speed = sqrt(max_speed)
+    end function fastest_particle
+
+    subroutine save_old_state(state)
+        type(particle_state_t), intent(inout) :: state
+        integer :: k, i
+        !$omp parallel do default(none) shared(state) private(k, i) schedule(static)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            state%x_old(i) = state%x(i)
+            state%y_old(i) = state%y(i)
+            state%u_old(i) = state%u(i)
+            state%v_old(i) = state%v(i)
+            state%rho_old(i) = state%rho(i)
+        end do
+        !$omp end parallel do
+    end subroutine save_old_state
+
+    subroutine restore_old_state(state)
+        type(particle_state_t), intent(inout) :: state
+        integer :: k, i
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            state%x(i) = state%x_old(i)
+            state%y(i) = state%y_old(i)
+            state%u(i) = state%u_old(i)
+            state%v(i) = state%v_old(i)
+            state%rho(i) = state%rho_old(i)
+        end do
+    end subroutine restore_old_state
+
+    !> q* = q^n + (dt/2) f(q^n); called with half_dt = dt/2.
+    subroutine predict(state, half_dt)
+        type(particle_state_t), intent(inout) :: state
+        real(wp), intent(in) :: half_dt
+        integer :: k, i
+        !$omp parallel do default(none) shared(state, half_dt) private(k, i) schedule(static)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            state%x(i) = state%x_old(i) + half_dt * state%u_old(i)
+            state%y(i) = state%y_old(i) + half_dt * state%v_old(i)
+            state%u(i) = state%u_old(i) + half_dt * state%du(i)
+            state%v(i) = state%v_old(i) + half_dt * state%dv(i)
+            state%rho(i) = state%rho_old(i) + half_dt * state%drho(i)
+        end do
+        !$omp end parallel do
+    end subroutine predict
+
+    !> q^{n+1} = q^n + dt f(q*); the position uses the midpoint velocity u*.
+    subroutine correct(state, dt)
+        type(particle_state_t), intent(inout) :: state
+        real(wp), intent(in) :: dt
+        integer :: k, i
+        !$omp parallel do default(none) shared(state, dt) private(k, i) schedule(static)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            state%x(i) = state%x_old(i) + dt * state%u(i)
+            state%y(i) = state%y_old(i) + dt * state%v(i)
+            state%u(i) = state%u_old(i) + dt * state%du(i)
+            state%v(i) = state%v_old(i) + dt * state%dv(i)
+            state%rho(i) = state%rho_old(i) + dt * state%drho(i)
+        end do
+        !$omp end parallel do
+    end subroutine correct
+
+    !> First fluid particle with a non-finite field or outside the box (in its
+    !> non-periodic directions); 0 when all are good.
+    integer function first_bad_particle(state, cells, status) result(bad)
+        type(particle_state_t), intent(in) :: state
+        type(cell_list_t), intent(in) :: cells
+        integer, intent(inout) :: status
+        integer :: k, i
+        real(wp) :: values(5)
+        bad = 0
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            values = [state%x(i), state%y(i), state%u(i), state%v(i), state%rho(i)]
+            if (.not. all(abs(values) <= huge(1.0_wp))) then
+                bad = i
+                status = STATUS_NON_FINITE
+                return
+            end if
+            if ((.not. cells%periodic(1) .and. &
+                 (state%x(i) < cells%box_lo(1) .or. state%x(i) > cells%box_hi(1))) .or. &
+                (.not. cells%periodic(2) .and. &
+                 (state%y(i) < cells%box_lo(2) .or. state%y(i) > cells%box_hi(2)))) then
+                bad = i
+                status = STATUS_LEFT_DOMAIN
+                return
+            end if
+        end do
+    end function first_bad_particle
+
+end module sph_integrator

@@ -1,0 +1,125 @@
+!> Particle state of the core: one array per field, kept in cell order. `id` travels
+!> with each particle through every sort, so callers can always find their particles.
+module sph_particles
+    use sph_kinds, only: wp
+    implicit none
+    private
+
+    public :: particle_state_t, KIND_FLUID, KIND_WALL, KIND_BODY
+    public :: allocate_state, permute_state, index_particle_kinds
+
+    integer, parameter :: KIND_FLUID = 0
+    integer, parameter :: KIND_WALL = 1      ! fixed dummy particles: never moved
+    integer, parameter :: KIND_BODY = 2      ! dummy particles of a moving or deforming body
+
+    type :: particle_state_t
+        integer :: n = 0
+        integer :: n_fluid = 0, n_boundary = 0, n_body = 0
+        real(wp), allocatable :: x(:), y(:), u(:), v(:), rho(:), p(:), m(:)
+        ! body particles: body-frame reference position, and their acceleration
+        real(wp), allocatable :: x_ref(:), y_ref(:), ax(:), ay(:)
+        integer, allocatable :: kind(:), id(:)
+        ! derived per evaluation
+        real(wp), allocatable :: volume(:), fluid_weight(:)
+        real(wp), allocatable :: grad_rho_x(:), grad_rho_y(:)
+        ! rates of the fluid particles
+        real(wp), allocatable :: du(:), dv(:), drho(:)
+        ! q^n, kept for the corrector and to restore the last good state
+        real(wp), allocatable :: x_old(:), y_old(:), u_old(:), v_old(:), rho_old(:)
+        ! positions (in sorted order) of fluid, of all boundary and of body particles
+        integer, allocatable :: fluid_index(:), boundary_index(:), body_index(:)
+        ! scratch for permutation
+        real(wp), allocatable :: real_scratch(:)
+        integer, allocatable :: int_scratch(:)
+    end type particle_state_t
+
+contains
+
+    subroutine allocate_state(state, n)
+        type(particle_state_t), intent(inout) :: state
+        integer, intent(in) :: n
+        state%n = n
+        allocate (state%x(n), state%y(n), state%u(n), state%v(n), state%rho(n), state%p(n))
+        allocate (state%m(n), state%x_ref(n), state%y_ref(n), state%ax(n), state%ay(n))
+        allocate (state%kind(n), state%id(n), state%volume(n), state%fluid_weight(n))
+        allocate (state%grad_rho_x(n), state%grad_rho_y(n))
+        allocate (state%du(n), state%dv(n), state%drho(n))
+        allocate (state%x_old(n), state%y_old(n), state%u_old(n), state%v_old(n))
+        allocate (state%rho_old(n))
+        allocate (state%fluid_index(n), state%boundary_index(n), state%body_index(n))
+        allocate (state%real_scratch(n), state%int_scratch(n))
+        state%ax = 0.0_wp
+        state%ay = 0.0_wp
+        state%grad_rho_x = 0.0_wp
+        state%grad_rho_y = 0.0_wp
+        state%du = 0.0_wp
+        state%dv = 0.0_wp
+        state%drho = 0.0_wp
+    end subroutine allocate_state
+
+    !> Reorder every persistent field by `order` (new position -> old index).
+    !> Rates and q^n are recomputed after each sort, so they are not carried.
+    subroutine permute_state(state, order)
+        type(particle_state_t), intent(inout) :: state
+        integer, intent(in) :: order(:)
+        call permute_real(state%x)
+        call permute_real(state%y)
+        call permute_real(state%u)
+        call permute_real(state%v)
+        call permute_real(state%rho)
+        call permute_real(state%p)
+        call permute_real(state%m)
+        call permute_real(state%x_ref)
+        call permute_real(state%y_ref)
+        call permute_real(state%ax)
+        call permute_real(state%ay)
+        call permute_int(state%kind)
+        call permute_int(state%id)
+        call index_particle_kinds(state)
+    contains
+        subroutine permute_real(field)
+            real(wp), intent(inout) :: field(:)
+            integer :: k
+            !$omp parallel do default(none) shared(state, field, order) private(k)
+            do k = 1, state%n
+                state%real_scratch(k) = field(order(k))
+            end do
+            !$omp end parallel do
+            field = state%real_scratch
+        end subroutine permute_real
+        subroutine permute_int(field)
+            integer, intent(inout) :: field(:)
+            integer :: k
+            do k = 1, state%n
+                state%int_scratch(k) = field(order(k))
+            end do
+            field = state%int_scratch
+        end subroutine permute_int
+    end subroutine permute_state
+
+    !> Rebuild the index lists by kind and the fluid mask used to drop fluid-only
+    !> terms without a branch in the pair loop.
+    subroutine index_particle_kinds(state)
+        type(particle_state_t), intent(inout) :: state
+        integer :: i
+        state%n_fluid = 0
+        state%n_boundary = 0
+        state%n_body = 0
+        do i = 1, state%n
+            if (state%kind(i) == KIND_FLUID) then
+                state%n_fluid = state%n_fluid + 1
+                state%fluid_index(state%n_fluid) = i
+                state%fluid_weight(i) = 1.0_wp
+            else
+                state%n_boundary = state%n_boundary + 1
+                state%boundary_index(state%n_boundary) = i
+                state%fluid_weight(i) = 0.0_wp
+                if (state%kind(i) == KIND_BODY) then
+                    state%n_body = state%n_body + 1
+                    state%body_index(state%n_body) = i
+                end if
+            end if
+        end do
+    end subroutine index_particle_kinds
+
+end module sph_particles

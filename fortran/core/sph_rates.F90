@@ -1,0 +1,99 @@
+!> One evaluation of the SPH rates f(q) (SPEC section 2): fluid pressure from the
+!> equation of state, boundary extrapolation, the renormalised density gradient when
+!> the Antuono diffusion needs it, then one fused pair loop. The pair loop exists in
+!> one compiled variant per kernel and per set of switched-on terms.
+module sph_rates
+    use sph_kinds, only: wp
+    use sph_kernels, only: KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE, KERNEL_QUINTIC_SPLINE
+    use sph_scheme, only: scheme_t, DIFFUSION_MOLTENI, DIFFUSION_ANTUONO
+    use sph_particles, only: particle_state_t
+    use sph_cell_list, only: cell_list_t, neighbour_segments, MAX_SEGMENTS
+    use sph_eos, only: tait_pressure, tait_density
+    implicit none
+    private
+
+    public :: compute_rates, update_fluid_pressure
+
+    real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
+
+contains
+
+    !> Fill du, dv, drho of every fluid particle; return max |du/dt| for the time step.
+    subroutine compute_rates(state, cells, scheme, max_acceleration)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+        real(wp), intent(out) :: max_acceleration
+
+        call update_fluid_pressure(state, scheme)
+        select case (scheme%kernel)
+        case (KERNEL_CUBIC_SPLINE)
+            call rates_cubic_spline(state, cells, scheme, max_acceleration)
+        case (KERNEL_QUINTIC_SPLINE)
+            call rates_quintic_spline(state, cells, scheme, max_acceleration)
+        case default
+            call rates_wendland_c2(state, cells, scheme, max_acceleration)
+        end select
+    end subroutine compute_rates
+
+    subroutine update_fluid_pressure(state, scheme)
+        type(particle_state_t), intent(inout) :: state
+        type(scheme_t), intent(in) :: scheme
+        integer :: k, i
+        !$omp parallel do default(none) shared(state, scheme) private(k, i) schedule(static)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            state%p(i) = tait_pressure(state%rho(i), scheme%rho0, scheme%c0, scheme%gamma)
+            state%volume(i) = state%m(i) / state%rho(i)
+        end do
+        !$omp end parallel do
+    end subroutine update_fluid_pressure
+
+#include "sph_kernel_functions.inc"
+
+#define KERNEL_VALUE wendland_c2_value
+#define KERNEL_GRADIENT_FACTOR wendland_c2_gradient_factor
+#define SUPPORT_FACTOR 2.0_wp
+#define BOUNDARY_NAME extrapolate_boundary_wendland_c2
+#define GRADIENT_NAME density_gradient_wendland_c2
+#define DISPATCH_NAME rates_wendland_c2
+#define RATES_PLAIN rates_wendland_c2_plain
+#define RATES_AV rates_wendland_c2_av
+#define RATES_MOLTENI rates_wendland_c2_molteni
+#define RATES_AV_MOLTENI rates_wendland_c2_av_molteni
+#define RATES_ANTUONO rates_wendland_c2_antuono
+#define RATES_AV_ANTUONO rates_wendland_c2_av_antuono
+#include "sph_rates_kernel_passes.inc"
+#include "sph_rates_undefine.inc"
+
+#define KERNEL_VALUE cubic_spline_value
+#define KERNEL_GRADIENT_FACTOR cubic_spline_gradient_factor
+#define SUPPORT_FACTOR 2.0_wp
+#define BOUNDARY_NAME extrapolate_boundary_cubic_spline
+#define GRADIENT_NAME density_gradient_cubic_spline
+#define DISPATCH_NAME rates_cubic_spline
+#define RATES_PLAIN rates_cubic_spline_plain
+#define RATES_AV rates_cubic_spline_av
+#define RATES_MOLTENI rates_cubic_spline_molteni
+#define RATES_AV_MOLTENI rates_cubic_spline_av_molteni
+#define RATES_ANTUONO rates_cubic_spline_antuono
+#define RATES_AV_ANTUONO rates_cubic_spline_av_antuono
+#include "sph_rates_kernel_passes.inc"
+#include "sph_rates_undefine.inc"
+
+#define KERNEL_VALUE quintic_spline_value
+#define KERNEL_GRADIENT_FACTOR quintic_spline_gradient_factor
+#define SUPPORT_FACTOR 3.0_wp
+#define BOUNDARY_NAME extrapolate_boundary_quintic_spline
+#define GRADIENT_NAME density_gradient_quintic_spline
+#define DISPATCH_NAME rates_quintic_spline
+#define RATES_PLAIN rates_quintic_spline_plain
+#define RATES_AV rates_quintic_spline_av
+#define RATES_MOLTENI rates_quintic_spline_molteni
+#define RATES_AV_MOLTENI rates_quintic_spline_av_molteni
+#define RATES_ANTUONO rates_quintic_spline_antuono
+#define RATES_AV_ANTUONO rates_quintic_spline_av_antuono
+#include "sph_rates_kernel_passes.inc"
+#include "sph_rates_undefine.inc"
+
+end module sph_rates

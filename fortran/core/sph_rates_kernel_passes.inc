@@ -1,0 +1,189 @@
+! The passes of one rate evaluation that evaluate the kernel per pair, for one kernel.
+! Set before including: KERNEL_VALUE, KERNEL_GRADIENT_FACTOR, SUPPORT_FACTOR and the
+! names BOUNDARY_NAME, GRADIENT_NAME, DISPATCH_NAME and the six RATES_* names.
+
+    !> Adami, Hu & Adams (2012): boundary pressure extrapolated from the fluid,
+    !> p_w = [sum p_f W + (g - a_w) . sum rho_f (x_w - x_f) W] / sum W, and the
+    !> boundary density from the inverse equation of state.
+    subroutine BOUNDARY_NAME(state, cells, scheme)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+        integer :: k, i, j, s, n_segments
+        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
+        real(wp) :: h, support2, sx, sy, dx, dy, r2, w
+        real(wp) :: sum_w, sum_pw, sum_rx, sum_ry, p_w
+
+        h = scheme%h
+        support2 = (SUPPORT_FACTOR * h)**2
+        !$omp parallel do default(none) schedule(static) &
+        !$omp shared(state, cells, scheme, h, support2) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w)
+        do k = 1, state%n_boundary
+            i = state%boundary_index(k)
+            sum_w = 0.0_wp
+            sum_pw = 0.0_wp
+            sum_rx = 0.0_wp
+            sum_ry = 0.0_wp
+            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
+                                    shift_x, shift_y)
+            do s = 1, n_segments
+                sx = state%x(i) - shift_x(s)
+                sy = state%y(i) - shift_y(s)
+                do j = first(s), last(s)
+                    dx = sx - state%x(j)          ! x_w - x_f
+                    dy = sy - state%y(j)
+                    r2 = dx * dx + dy * dy
+                    if (r2 >= support2) cycle
+                    w = KERNEL_VALUE(sqrt(r2), h) * state%fluid_weight(j)
+                    sum_w = sum_w + w
+                    sum_pw = sum_pw + state%p(j) * w
+                    sum_rx = sum_rx + state%rho(j) * dx * w
+                    sum_ry = sum_ry + state%rho(j) * dy * w
+                end do
+            end do
+            if (sum_w > 0.0_wp) then
+                p_w = (sum_pw + (scheme%gravity(1) - state%ax(i)) * sum_rx &
+                       + (scheme%gravity(2) - state%ay(i)) * sum_ry) / sum_w
+            else
+                p_w = 0.0_wp
+            end if
+            state%p(i) = p_w
+            state%rho(i) = tait_density(p_w, scheme%rho0, scheme%c0, scheme%gamma)
+            state%volume(i) = state%m(i) / state%rho(i)
+        end do
+        !$omp end parallel do
+    end subroutine BOUNDARY_NAME
+
+    !> Renormalised density gradient over the fluid, <grad rho>_i = M_i^-1 sum_j
+    !> (rho_j - rho_i) grad_i W_ij V_j with M_i = sum_j grad_i W_ij (x) (x_j - x_i) V_j;
+    !> zero where M_i is near singular (isolated particles).
+    subroutine GRADIENT_NAME(state, cells, scheme)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+        integer :: k, i, j, s, n_segments
+        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
+        real(wp) :: h, support2, sx, sy, dx, dy, r2, f, rhoi, drho_ij
+        real(wp) :: m11, m12, m21, m22, bx, by, det
+
+        h = scheme%h
+        support2 = (SUPPORT_FACTOR * h)**2
+        !$omp parallel do default(none) schedule(static) &
+        !$omp shared(state, cells, scheme, h, support2) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp private(sx, sy, dx, dy, r2, f, rhoi, drho_ij, m11, m12, m21, m22, bx, by, det)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            rhoi = state%rho(i)
+            m11 = 0.0_wp
+            m12 = 0.0_wp
+            m21 = 0.0_wp
+            m22 = 0.0_wp
+            bx = 0.0_wp
+            by = 0.0_wp
+            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
+                                    shift_x, shift_y)
+            do s = 1, n_segments
+                sx = state%x(i) - shift_x(s)
+                sy = state%y(i) - shift_y(s)
+                do j = first(s), last(s)
+                    dx = sx - state%x(j)
+                    dy = sy - state%y(j)
+                    r2 = dx * dx + dy * dy
+                    if (r2 >= support2 .or. j == i) cycle
+                    f = KERNEL_GRADIENT_FACTOR(sqrt(r2), h) * state%volume(j) &
+                        * state%fluid_weight(j)
+                    ! grad W = f (dx, dy), x_j - x_i = -(dx, dy)
+                    m11 = m11 - f * dx * dx
+                    m12 = m12 - f * dx * dy
+                    m21 = m21 - f * dy * dx
+                    m22 = m22 - f * dy * dy
+                    drho_ij = state%rho(j) - rhoi
+                    bx = bx + drho_ij * f * dx
+                    by = by + drho_ij * f * dy
+                end do
+            end do
+            det = m11 * m22 - m12 * m21
+            if (abs(det) > 1.0e-2_wp) then
+                state%grad_rho_x(i) = (m22 * bx - m12 * by) / det
+                state%grad_rho_y(i) = (-m21 * bx + m11 * by) / det
+            else
+                state%grad_rho_x(i) = 0.0_wp
+                state%grad_rho_y(i) = 0.0_wp
+            end if
+        end do
+        !$omp end parallel do
+    end subroutine GRADIENT_NAME
+
+    subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+        real(wp), intent(out) :: max_acceleration
+        logical :: with_av
+
+        if (state%n_boundary > 0) call BOUNDARY_NAME(state, cells, scheme)
+        if (scheme%diffusion == DIFFUSION_ANTUONO) call GRADIENT_NAME(state, cells, scheme)
+        with_av = scheme%alpha > 0.0_wp
+        select case (scheme%diffusion)
+        case (DIFFUSION_MOLTENI)
+            if (with_av) then
+                call RATES_AV_MOLTENI(state, cells, scheme, max_acceleration)
+            else
+                call RATES_MOLTENI(state, cells, scheme, max_acceleration)
+            end if
+        case (DIFFUSION_ANTUONO)
+            if (with_av) then
+                call RATES_AV_ANTUONO(state, cells, scheme, max_acceleration)
+            else
+                call RATES_ANTUONO(state, cells, scheme, max_acceleration)
+            end if
+        case default
+            if (with_av) then
+                call RATES_AV(state, cells, scheme, max_acceleration)
+            else
+                call RATES_PLAIN(state, cells, scheme, max_acceleration)
+            end if
+        end select
+    end subroutine DISPATCH_NAME
+
+#define WITH_AV 0
+#define DIFFUSION_FORM 0
+#define RATES_NAME RATES_PLAIN
+#include "sph_rates_loop.inc"
+#undef RATES_NAME
+#undef WITH_AV
+#define WITH_AV 1
+#define RATES_NAME RATES_AV
+#include "sph_rates_loop.inc"
+#undef RATES_NAME
+#undef WITH_AV
+#undef DIFFUSION_FORM
+#define DIFFUSION_FORM 1
+#define WITH_AV 0
+#define RATES_NAME RATES_MOLTENI
+#include "sph_rates_loop.inc"
+#undef RATES_NAME
+#undef WITH_AV
+#define WITH_AV 1
+#define RATES_NAME RATES_AV_MOLTENI
+#include "sph_rates_loop.inc"
+#undef RATES_NAME
+#undef WITH_AV
+#undef DIFFUSION_FORM
+#define DIFFUSION_FORM 2
+#define WITH_AV 0
+#define RATES_NAME RATES_ANTUONO
+#include "sph_rates_loop.inc"
+#undef RATES_NAME
+#undef WITH_AV
+#define WITH_AV 1
+#define RATES_NAME RATES_AV_ANTUONO
+#include "sph_rates_loop.inc"
+#undef RATES_NAME
+#undef WITH_AV
+#undef DIFFUSION_FORM

@@ -1,0 +1,128 @@
+! One instantiation of the fused rate loop: continuity, momentum and, when compiled
+! in, artificial viscosity and density diffusion. Set before including:
+!   RATES_NAME, KERNEL_GRADIENT_FACTOR, SUPPORT_FACTOR, WITH_AV (0/1),
+!   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono).
+! Terms compiled out cost nothing: no flag is tested inside the loop.
+
+    subroutine RATES_NAME(state, cells, scheme, max_acceleration)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+        real(wp), intent(out) :: max_acceleration
+        integer :: k, i, j, s, n_segments
+        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
+        real(wp) :: h, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
+        real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij
+        real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
+        real(wp) :: av_coeff, diff_coeff
+#if WITH_AV
+        real(wp) :: sum_avx, sum_avy, pair_viscosity
+#endif
+#if DIFFUSION_FORM > 0
+        real(wp) :: sum_diffusion, pair_diffusion
+#endif
+#if DIFFUSION_FORM == 2
+        real(wp) :: grad_x_i, grad_y_i
+#endif
+
+        h = scheme%h
+        support2 = (SUPPORT_FACTOR * h)**2
+        av_coeff = scheme%alpha * h * scheme%c0 * scheme%rho0
+        diff_coeff = scheme%delta * h * scheme%c0
+        max_acceleration = 0.0_wp
+
+        !$omp parallel do default(none) schedule(static) &
+        !$omp shared(state, cells, scheme, h, support2, av_coeff, diff_coeff) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
+        !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
+#if WITH_AV
+        !$omp private(sum_avx, sum_avy, pair_viscosity) &
+#endif
+#if DIFFUSION_FORM > 0
+        !$omp private(sum_diffusion, pair_diffusion) &
+#endif
+#if DIFFUSION_FORM == 2
+        !$omp private(grad_x_i, grad_y_i) &
+#endif
+        !$omp reduction(max: max_acceleration)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            xi = state%x(i)
+            yi = state%y(i)
+            ui = state%u(i)
+            vi = state%v(i)
+            rhoi = state%rho(i)
+            p_i = state%p(i)
+            sum_div = 0.0_wp
+            sum_px = 0.0_wp
+            sum_py = 0.0_wp
+#if WITH_AV
+            sum_avx = 0.0_wp
+            sum_avy = 0.0_wp
+#endif
+#if DIFFUSION_FORM > 0
+            sum_diffusion = 0.0_wp
+#endif
+#if DIFFUSION_FORM == 2
+            grad_x_i = state%grad_rho_x(i)
+            grad_y_i = state%grad_rho_y(i)
+#endif
+            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
+                                    shift_x, shift_y)
+            do s = 1, n_segments
+                sx = xi - shift_x(s)
+                sy = yi - shift_y(s)
+                do j = first(s), last(s)
+                    dx = sx - state%x(j)          ! x_i - x_j
+                    dy = sy - state%y(j)
+                    r2 = dx * dx + dy * dy
+                    if (r2 >= support2 .or. j == i) cycle
+                    f = KERNEL_GRADIENT_FACTOR(sqrt(r2), h) * state%volume(j)
+                    gx = f * dx                   ! V_j grad_i W_ij
+                    gy = f * dy
+                    du_ij = state%u(j) - ui
+                    dv_ij = state%v(j) - vi
+                    sum_div = sum_div + du_ij * gx + dv_ij * gy
+                    p_ij = state%p(j) + p_i
+                    sum_px = sum_px + p_ij * gx
+                    sum_py = sum_py + p_ij * gy
+#if WITH_AV
+                    ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2, fluid neighbours only (free slip)
+                    pair_viscosity = -state%fluid_weight(j) * (du_ij * dx + dv_ij * dy) / r2
+                    sum_avx = sum_avx + pair_viscosity * gx
+                    sum_avy = sum_avy + pair_viscosity * gy
+#endif
+#if DIFFUSION_FORM > 0
+                    ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients]
+                    pair_diffusion = -2.0_wp * (state%rho(j) - rhoi) * (dx * gx + dy * gy) / r2
+#endif
+#if DIFFUSION_FORM == 2
+                    pair_diffusion = pair_diffusion &
+                        - ((grad_x_i + state%grad_rho_x(j)) * gx &
+                           + (grad_y_i + state%grad_rho_y(j)) * gy)
+#endif
+#if DIFFUSION_FORM > 0
+                    sum_diffusion = sum_diffusion + state%fluid_weight(j) * pair_diffusion
+#endif
+                end do
+            end do
+            acc_x = -sum_px / rhoi + scheme%gravity(1)
+            acc_y = -sum_py / rhoi + scheme%gravity(2)
+#if WITH_AV
+            acc_x = acc_x + av_coeff / rhoi * sum_avx
+            acc_y = acc_y + av_coeff / rhoi * sum_avy
+#endif
+            state%du(i) = acc_x
+            state%dv(i) = acc_y
+#if DIFFUSION_FORM > 0
+            state%drho(i) = -rhoi * sum_div + diff_coeff * sum_diffusion
+#else
+            state%drho(i) = -rhoi * sum_div
+#endif
+            max_acceleration = max(max_acceleration, acc_x * acc_x + acc_y * acc_y)
+        end do
+        !$omp end parallel do
+        max_acceleration = sqrt(max_acceleration)
+    end subroutine RATES_NAME

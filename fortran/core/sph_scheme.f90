@@ -1,0 +1,46 @@
+!> The numerical scheme as one value: kernel, equation of state, stabilising terms
+!> and time-step controls, plus the status codes every core routine returns.
+module sph_scheme
+    use sph_kinds, only: wp
+    use sph_kernels, only: KERNEL_WENDLAND_C2
+    implicit none
+    private
+
+    public :: scheme_t
+    public :: DIFFUSION_OFF, DIFFUSION_MOLTENI, DIFFUSION_ANTUONO
+    public :: REINIT_OFF, REINIT_SHEPARD, REINIT_MLS
+    public :: STATUS_OK, STATUS_NON_FINITE, STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN
+    public :: STATUS_INVALID_INPUT
+
+    integer, parameter :: DIFFUSION_OFF = 0
+    integer, parameter :: DIFFUSION_MOLTENI = 1      ! Molteni & Colagrossi 2009
+    integer, parameter :: DIFFUSION_ANTUONO = 2      ! Antuono et al. 2010, renormalised gradient
+
+    integer, parameter :: REINIT_OFF = 0
+    integer, parameter :: REINIT_SHEPARD = 1
+    integer, parameter :: REINIT_MLS = 2
+
+    integer, parameter :: STATUS_OK = 0
+    integer, parameter :: STATUS_NON_FINITE = 1
+    integer, parameter :: STATUS_DT_COLLAPSE = 2
+    integer, parameter :: STATUS_LEFT_DOMAIN = 3
+    integer, parameter :: STATUS_INVALID_INPUT = 4
+
+    type :: scheme_t
+        integer :: kernel = KERNEL_WENDLAND_C2
+        real(wp) :: h = 0.0_wp
+        real(wp) :: c0 = 0.0_wp
+        real(wp) :: rho0 = 1000.0_wp
+        real(wp) :: gamma = 7.0_wp
+        real(wp) :: gravity(2) = [0.0_wp, -9.81_wp]
+        real(wp) :: alpha = 0.0_wp                 ! artificial viscosity, 0 = off
+        integer :: diffusion = DIFFUSION_OFF
+        real(wp) :: delta = 0.1_wp
+        integer :: reinit = REINIT_OFF
+        integer :: reinit_every = 30
+        real(wp) :: cfl = 0.25_wp                  ! acoustic Courant number
+        real(wp) :: force_cfl = 0.25_wp            ! C_f in dt <= C_f sqrt(h / |a|)
+        real(wp) :: dt_collapse_ratio = 1.0e-4_wp  ! of the acoustic step cfl h / c0
+    end type scheme_t
+
+end module sph_scheme

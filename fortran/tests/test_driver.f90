@@ -1,0 +1,222 @@
+!> Standalone test driver of the Fortran core (run by `meson test`). Each suite
+!> prints one line per check and the driver exits non-zero if any check fails.
+program test_driver
+    use sph_kinds, only: wp
+    use sph_kernels, only: KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE, KERNEL_QUINTIC_SPLINE, &
+                           kernel_value, kernel_support_factor
+    use sph_eos, only: tait_pressure, tait_density
+    use sph_diagnostics, only: count_neighbours, gradient_moments
+    use sph_particles, only: particle_state_t, allocate_state, KIND_FLUID
+    use sph_cell_list, only: cell_list_t, allocate_cell_list
+    use sph_scheme, only: scheme_t, DIFFUSION_ANTUONO, STATUS_OK
+    use sph_motion, only: motion_t
+    use sph_probes, only: probe_set_t
+    use sph_integrator, only: run_clock_t, run_report_t, advance_to, cell_skin
+    implicit none
+
+    integer :: n_failed = 0, n_passed = 0
+    integer, parameter :: kernels(3) = [KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE, &
+                                        KERNEL_QUINTIC_SPLINE]
+    character(len=*), parameter :: kernel_names(3) = ['wendland_c2   ', 'cubic_spline  ', &
+                                                      'quintic_spline']
+
+    call collect_kernels()
+    call collect_gradient_consistency()
+    call collect_neighbour_search()
+    call collect_equation_of_state()
+    call collect_periodic_conservation()
+
+    write (*, '(i0, " passed, ", i0, " failed")') n_passed, n_failed
+    if (n_failed > 0) error stop 1
+
+contains
+
+    subroutine check(condition, name, value)
+        logical, intent(in) :: condition
+        character(len=*), intent(in) :: name
+        real(wp), intent(in) :: value
+        if (condition) then
+            n_passed = n_passed + 1
+            write (*, '("  ok    ", a, "  (", es10.3, ")")') name, value
+        else
+            n_failed = n_failed + 1
+            write (*, '("  FAIL  ", a, "  (", es10.3, ")")') name, value
+        end if
+    end subroutine check
+
+    !> 2 pi int_0^R W(r) r dr = 1, by composite Simpson on 20000 intervals.
+    subroutine collect_kernels()
+        integer :: k, i, n_intervals
+        real(wp) :: h, radius, dr, integral, r, weight
+        real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
+        print '(a)', 'kernels: normalisation'
+        h = 0.37_wp
+        n_intervals = 20000
+        do k = 1, 3
+            radius = kernel_support_factor(kernels(k)) * h
+            dr = radius / n_intervals
+            integral = 0.0_wp
+            do i = 0, n_intervals
+                r = i * dr
+                weight = merge(1.0_wp, merge(4.0_wp, 2.0_wp, mod(i, 2) == 1), &
+                               i == 0 .or. i == n_intervals)
+                integral = integral + weight * kernel_value(kernels(k), r, h) * r
+            end do
+            integral = 2.0_wp * pi * integral * dr / 3.0_wp
+            call check(abs(integral - 1.0_wp) < 1.0e-10_wp, &
+                       trim(kernel_names(k))//' integral = 1', integral - 1.0_wp)
+            call check(kernel_value(kernels(k), radius * 1.0001_wp, h) == 0.0_wp, &
+                       trim(kernel_names(k))//' vanishes beyond support', &
+                       kernel_value(kernels(k), radius * 1.0001_wp, h))
+        end do
+    end subroutine collect_kernels
+
+    !> On a square lattice, interior particles: sum V grad W = 0 (by symmetry) and
+    !> sum V grad W (x) (x_j - x_i) = I to the lattice quadrature error.
+    subroutine collect_gradient_consistency()
+        integer, parameter :: side = 24
+        real(wp), parameter :: dx = 0.1_wp
+        real(wp) :: x(side * side), y(side * side), volume(side * side)
+        real(wp), dimension(side * side) :: gx, gy, m11, m12, m21, m22
+        integer :: i, j, k, status, centre
+        real(wp) :: h, moment_error
+        print '(a)', 'kernels: gradient consistency on a lattice (h/dx = 1.5)'
+        do j = 1, side
+            do i = 1, side
+                x(i + side * (j - 1)) = (i - 0.5_wp) * dx
+                y(i + side * (j - 1)) = (j - 0.5_wp) * dx
+            end do
+        end do
+        volume = dx * dx
+        h = 1.5_wp * dx
+        centre = side / 2 + side * (side / 2 - 1)
+        do k = 1, 3
+            call gradient_moments(kernels(k), h, x, y, volume, [0.0_wp, 0.0_wp], &
+                                  [side * dx, side * dx], [.false., .false.], gx, gy, &
+                                  m11, m12, m21, m22, status)
+            call check(status == 0 .and. abs(gx(centre)) + abs(gy(centre)) < 1.0e-12_wp, &
+                       trim(kernel_names(k))//' sum V grad W = 0', abs(gx(centre)) + abs(gy(centre)))
+            moment_error = max(abs(m11(centre) - 1.0_wp), abs(m22(centre) - 1.0_wp), &
+                               abs(m12(centre)), abs(m21(centre)))
+            call check(moment_error < 2.0e-2_wp, &
+                       trim(kernel_names(k))//' sum V grad W (x) r = I', moment_error)
+        end do
+    end subroutine collect_gradient_consistency
+
+    !> Cell-list neighbours equal brute force, open and periodic boxes.
+    subroutine collect_neighbour_search()
+        integer, parameter :: n = 3000
+        real(wp) :: x(n), y(n), sums(n), brute_sums(n), radius, dx, dy, box(2)
+        integer :: counts(n), brute_counts(n), i, j, status, pass
+        logical :: periodic
+        print '(a)', 'neighbour search: cell list against brute force'
+        box = [1.7_wp, 0.9_wp]
+        radius = 0.061_wp
+        call random_seed_fixed()
+        call random_number(x)
+        call random_number(y)
+        x = x * box(1)
+        y = y * box(2)
+        do pass = 1, 2
+            periodic = pass == 2
+            call count_neighbours(x, y, radius, [0.0_wp, 0.0_wp], box, [periodic, periodic], &
+                                  counts, sums, status)
+            brute_counts = 0
+            brute_sums = 0.0_wp
+            do i = 1, n
+                do j = 1, n
+                    if (i == j) cycle
+                    dx = x(i) - x(j)
+                    dy = y(i) - y(j)
+                    if (periodic) then
+                        dx = dx - box(1) * anint(dx / box(1))
+                        dy = dy - box(2) * anint(dy / box(2))
+                    end if
+                    if (dx * dx + dy * dy < radius * radius) then
+                        brute_counts(i) = brute_counts(i) + 1
+                        brute_sums(i) = brute_sums(i) + j
+                    end if
+                end do
+            end do
+            call check(status == 0 .and. all(counts == brute_counts) .and. &
+                       all(sums == brute_sums), &
+                       merge('periodic box', 'open box    ', periodic)//' matches brute force', &
+                       real(count(counts /= brute_counts), wp))
+        end do
+    end subroutine collect_neighbour_search
+
+    subroutine collect_equation_of_state()
+        real(wp) :: rho(5), back(5), error
+        print '(a)', 'equation of state: Tait round trip'
+        rho = [950.0_wp, 990.0_wp, 1000.0_wp, 1010.0_wp, 1100.0_wp]
+        back = tait_density(tait_pressure(rho, 1000.0_wp, 30.0_wp, 7.0_wp), 1000.0_wp, &
+                            30.0_wp, 7.0_wp)
+        error = maxval(abs(back - rho) / rho)
+        call check(error < 1.0e-13_wp, 'rho -> p -> rho', error)
+        call check(tait_pressure(1000.0_wp, 1000.0_wp, 30.0_wp, 7.0_wp) == 0.0_wp, &
+                   'p(rho0) = 0', tait_pressure(1000.0_wp, 1000.0_wp, 30.0_wp, 7.0_wp))
+    end subroutine collect_equation_of_state
+
+    !> Doubly periodic box of perturbed, randomly moving fluid, all terms on: total
+    !> mass and linear momentum stay constant to round-off.
+    subroutine collect_periodic_conservation()
+        integer, parameter :: side = 30, n = side * side
+        real(wp), parameter :: dx = 1.0_wp / side
+        type(particle_state_t) :: state
+        type(cell_list_t) :: cells
+        type(scheme_t) :: scheme
+        type(motion_t) :: motion
+        type(probe_set_t) :: probes
+        type(run_clock_t) :: clock
+        type(run_report_t) :: report
+        real(wp) :: jitter(n, 4), mass0, momentum0(2), momentum(2), drift
+        integer :: i, j, k, status
+
+        print '(a)', 'integrator: conservation in a periodic box (AV + Antuono diffusion)'
+        call random_seed_fixed()
+        call random_number(jitter)
+        call allocate_state(state, n)
+        do j = 1, side
+            do i = 1, side
+                k = i + side * (j - 1)
+                state%x(k) = (i - 0.5_wp + 0.2_wp * (jitter(k, 1) - 0.5_wp)) * dx
+                state%y(k) = (j - 0.5_wp + 0.2_wp * (jitter(k, 2) - 0.5_wp)) * dx
+            end do
+        end do
+        state%u = jitter(:, 3) - 0.5_wp
+        state%v = jitter(:, 4) - 0.5_wp
+        state%rho = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
+        state%m = 1000.0_wp * dx * dx
+        state%x_ref = 0.0_wp
+        state%y_ref = 0.0_wp
+        state%kind = KIND_FLUID
+        state%id = [(k, k = 0, n - 1)]
+        scheme%h = 1.5_wp * dx
+        scheme%c0 = 10.0_wp
+        scheme%gravity = 0.0_wp
+        scheme%alpha = 0.05_wp
+        scheme%diffusion = DIFFUSION_ANTUONO
+        call allocate_cell_list(cells, n, 2.0_wp * scheme%h + cell_skin(scheme), &
+                                [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
+        mass0 = sum(state%m)
+        momentum0 = [sum(state%m * state%u), sum(state%m * state%v)]
+        call advance_to(state, cells, scheme, motion, probes, clock, 0.05_wp, report)
+        momentum = [sum(state%m * state%u), sum(state%m * state%v)]
+        drift = maxval(abs(momentum - momentum0)) / sum(state%m * sqrt(state%u**2 + state%v**2))
+        call check(report%status == STATUS_OK .and. report%n_steps > 20, &
+                   'run completes', real(report%n_steps, wp))
+        call check(abs(sum(state%m) - mass0) <= 1.0e-14_wp * mass0, 'mass conserved', &
+                   abs(sum(state%m) - mass0))
+        call check(drift < 1.0e-12_wp, 'linear momentum conserved', drift)
+    end subroutine collect_periodic_conservation
+
+    subroutine random_seed_fixed()
+        integer :: n_seed
+        integer, allocatable :: seed(:)
+        call random_seed(size=n_seed)
+        allocate (seed(n_seed))
+        seed = 20261213
+        call random_seed(put=seed)
+    end subroutine random_seed_fixed
+
+end program test_driver

@@ -1,0 +1,79 @@
+project('pysph_f', 'fortran', 'c',
+  version: '0.1.0',
+  license: 'BSD-3-Clause',
+  meson_version: '>= 1.1',
+  default_options: ['buildtype=release', 'warning_level=1', 'fortran_std=f2008'])
+
+py = import('python').find_installation(pure: false)
+openmp = dependency('openmp')
+
+if get_option('native_arch')
+  add_project_arguments('-march=native', language: 'fortran')
+endif
+
+core_sources = files(
+  'fortran/core/sph_kinds.f90',
+  'fortran/core/sph_kernels.F90',
+  'fortran/core/sph_eos.f90',
+  'fortran/core/sph_scheme.f90',
+  'fortran/core/sph_particles.f90',
+  'fortran/core/sph_cell_list.f90',
+  'fortran/core/sph_motion.f90',
+  'fortran/core/sph_rates.F90',
+  'fortran/core/sph_density_filter.f90',
+  'fortran/core/sph_probes.f90',
+  'fortran/core/sph_integrator.f90',
+  'fortran/core/sph_diagnostics.f90',
+)
+core_includes = include_directories('fortran/core')
+
+# The core knows nothing of Python: one static library, linked by the extension
+# and by the standalone test driver.
+core_lib = static_library('sph_core', core_sources,
+  include_directories: core_includes,
+  dependencies: openmp,
+  pic: true)
+
+numpy_include = run_command(py, ['-c', 'import numpy; print(numpy.get_include())'],
+  check: true).stdout().strip()
+f2py_include = run_command(py, ['-c', 'import numpy.f2py; print(numpy.f2py.get_include())'],
+  check: true).stdout().strip()
+numpy_and_f2py = declare_dependency(
+  compile_args: ['-I' + numpy_include, '-I' + f2py_include])
+
+api_source = files('fortran/api/sph_api.f90')
+core_wrappers = custom_target('_core_wrappers',
+  input: api_source,
+  output: ['_coremodule.c', '_core-f2pywrappers.f'],
+  command: [py, '-m', 'numpy.f2py', '@INPUT@', '-m', '_core', '--lower',
+            '--build-dir', '@OUTDIR@'])
+
+py.extension_module('_core',
+  [api_source, core_wrappers, f2py_include / 'fortranobject.c'],
+  link_with: core_lib,
+  dependencies: [py.dependency(), numpy_and_f2py, openmp],
+  subdir: 'pysph_f',
+  install: true)
+
+py.install_sources(
+  'pysph_f/__init__.py',
+  'pysph_f/__main__.py',
+  'pysph_f/errors.py',
+  'pysph_f/particles.py',
+  'pysph_f/scheme.py',
+  'pysph_f/motion.py',
+  'pysph_f/probes.py',
+  'pysph_f/solver.py',
+  'pysph_f/lattice.py',
+  subdir: 'pysph_f')
+py.install_sources(
+  'pysph_f/scenes/__init__.py',
+  'pysph_f/scenes/hydrostatic.py',
+  subdir: 'pysph_f/scenes')
+
+fortran_tests = executable('sph_core_tests',
+  'fortran/tests/test_driver.f90',
+  include_directories: core_includes,
+  link_with: core_lib,
+  dependencies: openmp)
+test('fortran core', fortran_tests, timeout: 300)
