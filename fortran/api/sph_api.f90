@@ -7,7 +7,8 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
                    diffusion, delta, reinit, reinit_every, cfl, force_cfl, &
                    box_lo_x, box_lo_y, box_hi_x, box_hi_y, periodic_x, periodic_y, &
                    motion_law, motion_params, n_table, table_t, table_q, &
-                   n_probes, probe_kind, probe_x, probe_y, probe_param, probe_interval, &
+                   n_probes, n_probe_slots, probe_kind, probe_x, probe_y, probe_param, &
+                   probe_interval, &
                    max_samples, sample_times, sample_values, &
                    t, step, steps_since_reinit, next_probe_time, t_target, &
                    n_steps, dt_min, dt_max, dt_sum, n_samples, status, failed_id)
@@ -31,12 +32,14 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     integer(c_int), intent(in) :: periodic_x, periodic_y
     integer(c_int), intent(in) :: motion_law, n_table
     real(c_double), intent(in) :: motion_params(12), table_t(n_table), table_q(3 * n_table)
-    integer(c_int), intent(in) :: n_probes, max_samples
-    integer(c_int), intent(in) :: probe_kind(n_probes)
-    real(c_double), intent(in) :: probe_x(n_probes), probe_y(n_probes), probe_param(n_probes)
+    ! n_probes of the n_probe_slots (>= 1, so that no array is empty) are in use
+    integer(c_int), intent(in) :: n_probes, n_probe_slots, max_samples
+    integer(c_int), intent(in) :: probe_kind(n_probe_slots)
+    real(c_double), intent(in) :: probe_x(n_probe_slots), probe_y(n_probe_slots)
+    real(c_double), intent(in) :: probe_param(n_probe_slots)
     real(c_double), intent(in) :: probe_interval
     real(c_double), intent(inout) :: sample_times(max_samples)
-    real(c_double), intent(inout) :: sample_values(n_probes * max_samples)
+    real(c_double), intent(inout) :: sample_values(n_probe_slots * max_samples)
     real(c_double), intent(inout) :: t, next_probe_time
     integer(c_int), intent(inout) :: step, steps_since_reinit
     real(c_double), intent(in) :: t_target
@@ -44,7 +47,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     real(c_double), intent(out) :: dt_min, dt_max, dt_sum
     !f2py integer, intent(hide), depend(x) :: n = len(x)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
-    !f2py integer, intent(hide), depend(probe_kind) :: n_probes = len(probe_kind)
+    !f2py integer, intent(hide), depend(probe_kind) :: n_probe_slots = len(probe_kind)
     !f2py integer, intent(hide), depend(sample_times) :: max_samples = len(sample_times)
     !f2py threadsafe
 
@@ -66,9 +69,10 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     status = STATUS_INVALID_INPUT
     if (.not. kernel_is_valid(kernel) .or. h <= 0 .or. c0 <= 0 .or. n < 1) return
     if (cfl <= 0 .or. force_cfl <= 0 .or. reinit_every < 1) return
+    if (n_probes > n_probe_slots .or. n_probes < 0) return
     if (n_probes > 0 .and. probe_interval <= 0) return
     if (n_probes > 0) then
-        if (.not. all(probe_kind_is_valid(probe_kind))) return
+        if (.not. all(probe_kind_is_valid(probe_kind(1:n_probes)))) return
     end if
 
     scheme%kernel = kernel
@@ -97,10 +101,10 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     if (.not. motion_is_valid(motion)) return
 
     probes%n = n_probes
-    probes%kind = probe_kind
-    probes%x = probe_x
-    probes%y = probe_y
-    probes%param = probe_param
+    probes%kind = probe_kind(1:n_probes)
+    probes%x = probe_x(1:n_probes)
+    probes%y = probe_y(1:n_probes)
+    probes%param = probe_param(1:n_probes)
     probes%interval = probe_interval
     probes%capacity = max_samples
     allocate (probes%times(max_samples), probes%values(n_probes, max_samples))

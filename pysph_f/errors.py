@@ -1,0 +1,55 @@
+"""Exceptions raised by pysph_f.
+
+A run that fails never loses its data: the solver keeps the last good state (the
+state at the start of the failed step) and the exception says when and why.
+"""
+
+
+class CaseError(ValueError):
+    """A case or scheme parameter is invalid; the message names the parameter."""
+
+    def __init__(self, parameter: str, reason: str):
+        self.parameter = parameter
+        self.reason = reason
+        super().__init__(f"{parameter}: {reason}")
+
+
+class SimulationError(RuntimeError):
+    """The step loop stopped early. The solver holds the last good state."""
+
+    cause = "simulation failed"
+
+    def __init__(self, time: float, step: int, particle_id: int | None = None, detail: str = ""):
+        self.time = time
+        self.step = step
+        self.particle_id = particle_id
+        where = f" (particle id {particle_id})" if particle_id is not None and particle_id >= 0 else ""
+        message = f"{self.cause} at t = {time:.6g} s, step {step}{where}"
+        if detail:
+            message += f": {detail}"
+        super().__init__(message)
+
+
+class NonFiniteStateError(SimulationError):
+    cause = "non-finite position, velocity or density"
+
+
+class TimeStepCollapseError(SimulationError):
+    cause = "time step collapsed"
+
+
+class ParticleLeftDomainError(SimulationError):
+    cause = "a fluid particle left the domain"
+
+
+class CoreInputError(SimulationError):
+    cause = "the Fortran core rejected its input"
+
+
+# Fortran status codes (sph_scheme.f90) -> exception types.
+STATUS_ERRORS = {
+    1: NonFiniteStateError,
+    2: TimeStepCollapseError,
+    3: ParticleLeftDomainError,
+    4: CoreInputError,
+}

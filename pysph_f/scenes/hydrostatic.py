@@ -1,0 +1,142 @@
+"""Still water in a rectangular tank: the exact solution is hydrostatic pressure.
+
+Reference (exact): p = rho0 g (H - y), u = 0. The initial state is in exact
+discrete-free equilibrium only in the continuum, so the test measures how far
+the scheme drifts from it: pressure error, spurious velocities, particles leaking
+through walls and settling of the free surface.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import CaseError
+from ..lattice import block, box_walls
+from ..particles import FLUID, WALL, ParticleSet
+from ..probes import Probe
+from ..scheme import Scheme
+from ..solver import Domain, Solver
+
+
+def hydrostatic_density(depth_below_surface: np.ndarray, rho0: float, c0: float,
+                        gamma: float, g: float) -> np.ndarray:
+    """Tait-consistent density of still water: p(rho) = rho0 g (H - y) exactly."""
+    return rho0 * (1.0 + gamma * g * depth_below_surface / c0**2) ** (1.0 / gamma)
+
+
+@dataclass
+class HydrostaticTank:
+    """Water of depth H at rest in a tank of the given width (walls on bed and sides).
+
+    depth         water depth H [m]
+    width         tank width [m]
+    resolution    H / dx, particles across the depth
+    wall_height   height of the side walls [m] (default 1.5 H)
+    gravity       g [m/s^2]
+    scheme        numerical scheme
+    """
+
+    depth: float = 1.0
+    width: float = 2.0
+    resolution: int = 40
+    wall_height: float | None = None
+    gravity: float = 9.81
+    scheme: Scheme = field(default_factory=Scheme)
+
+    def __post_init__(self):
+        if not self.depth > 0:
+            raise CaseError("depth", f"must be positive, got {self.depth}")
+        if not self.width > 0:
+            raise CaseError("width", f"must be positive, got {self.width}")
+        if self.wall_height is None:
+            self.wall_height = 1.5 * self.depth
+        if self.wall_height < self.depth:
+            raise CaseError("wall_height", f"{self.wall_height} is below the water depth "
+                                           f"{self.depth}: the fluid would be outside the tank")
+        if not (isinstance(self.resolution, int) and self.resolution >= 4):
+            raise CaseError("resolution", f"need an integer H/dx >= 4, got {self.resolution}")
+        if self.width / self.dx < 2 * self.scheme.support_factor * self.scheme.h_ratio:
+            raise CaseError("resolution", "too coarse: the tank is narrower than two kernel supports")
+        if not self.gravity > 0:
+            raise CaseError("gravity", f"must be positive, got {self.gravity}")
+
+    @property
+    def dx(self) -> float:
+        return self.depth / self.resolution
+
+    @property
+    def reference_speed(self) -> float:
+        """sqrt(g H), the speed scale of gravity waves in the tank."""
+        return math.sqrt(self.gravity * self.depth)
+
+    @property
+    def c0(self) -> float:
+        return self.scheme.c_factor * self.reference_speed
+
+    @property
+    def time_scale(self) -> float:
+        """sqrt(H / g): times are reported as t sqrt(g / H)."""
+        return math.sqrt(self.depth / self.gravity)
+
+    def particles(self) -> ParticleSet:
+        dx, rho0 = self.dx, self.scheme.rho0
+        xf, yf = block(0.0, 0.0, self.width, self.depth, dx)
+        rho_f = hydrostatic_density(self.depth - yf, rho0, self.c0, self.scheme.gamma, self.gravity)
+        xw, yw = box_walls(0.0, 0.0, self.width, self.wall_height, dx, self.scheme.wall_layers())
+        x = np.concatenate([xf, xw])
+        y = np.concatenate([yf, yw])
+        rho = np.concatenate([rho_f, np.full(len(xw), rho0)])
+        kind = np.concatenate([np.full(len(xf), FLUID), np.full(len(xw), WALL)])
+        mass = np.concatenate([rho_f * dx * dx, np.full(len(xw), rho0 * dx * dx)])
+        pressure = np.where(kind == FLUID, rho0 * self.gravity * (self.depth - y), 0.0)
+        zeros = np.zeros(len(x))
+        return ParticleSet(x=x, y=y, u=zeros, v=zeros.copy(), rho=rho, p=pressure, m=mass,
+                           kind=kind)
+
+    def domain(self) -> Domain:
+        pad = (self.scheme.wall_layers() + 2) * self.dx
+        return Domain(lo=(-pad, -pad), hi=(self.width + pad, self.wall_height + pad))
+
+    def probes(self) -> list[Probe]:
+        return [Probe.pressure("p_bed_centre", 0.5 * self.width, 0.5 * self.dx),
+                Probe.elevation("eta_centre", 0.5 * self.width, 0.0, self.wall_height),
+                *Probe.energies()]
+
+    def solver(self, probe_interval: float | None = None) -> Solver:
+        if probe_interval is None:
+            probe_interval = 0.1 * self.time_scale
+        return Solver(self.particles(), self.scheme, self.dx, self.c0, self.domain(),
+                      gravity=(0.0, -self.gravity), probes=self.probes(),
+                      probe_interval=probe_interval)
+
+    # --- comparison with the exact solution ---------------------------------
+
+    def pressure_error(self, particles: ParticleSet) -> float:
+        """Relative L2 error of p / (rho0 g H) against 1 - y / H over the fluid."""
+        fluid = particles.fluid
+        p_star = particles.p[fluid] / (self.scheme.rho0 * self.gravity * self.depth)
+        exact = 1.0 - particles.y[fluid] / self.depth
+        return float(np.sqrt(np.sum((p_star - exact) ** 2) / np.sum(exact**2)))
+
+    def max_speed(self, particles: ParticleSet) -> float:
+        """max |u| / sqrt(g H) over the fluid."""
+        fluid = particles.fluid
+        return float(np.max(np.hypot(particles.u[fluid], particles.v[fluid])) / self.reference_speed)
+
+    def particles_in_walls(self, particles: ParticleSet) -> int:
+        """Fluid particles inside or beyond a wall (bed y < 0, sides x < 0 or x > width)."""
+        fluid = particles.fluid
+        x, y = particles.x[fluid], particles.y[fluid]
+        return int(np.count_nonzero((x < 0) | (x > self.width) | (y < 0)))
+
+    def mean_surface_level(self, particles: ParticleSet) -> float:
+        """Mean over dx-wide columns of the top fluid particle's height, plus dx/2."""
+        fluid = particles.fluid
+        x, y = particles.x[fluid], particles.y[fluid]
+        column = np.clip((x / self.dx).astype(int), 0, int(round(self.width / self.dx)) - 1)
+        tops = np.full(column.max() + 1, -np.inf)
+        np.maximum.at(tops, column, y)
+        return float(np.mean(tops[np.isfinite(tops)]) + 0.5 * self.dx)

@@ -1,0 +1,107 @@
+"""The numerical scheme: a small validated bundle of consistent choices.
+
+Defaults are the delta-SPH form of the source paper's method (Colagrossi & Landrini
+2003 with Antuono et al. 2010 density diffusion): Wendland C2 kernel, Tait equation
+of state with gamma = 7, sound speed ten times the expected flow speed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+from .errors import CaseError
+
+KERNELS = {"wendland_c2": 1, "cubic_spline": 2, "quintic_spline": 3}
+KERNEL_SUPPORT = {"wendland_c2": 2.0, "cubic_spline": 2.0, "quintic_spline": 3.0}
+DIFFUSION_FORMS = {"off": 0, "molteni": 1, "antuono": 2}
+REINIT_FORMS = {"off": 0, "shepard": 1, "mls": 2}
+
+
+@dataclass(frozen=True)
+class Scheme:
+    """Scheme options.
+
+    kernel        smoothing kernel: wendland_c2, cubic_spline or quintic_spline
+    h_ratio       smoothing length over particle spacing, h = h_ratio dx, in [1.2, 2.0]
+    c_factor      sound speed over the scene's reference speed (Mach <= 1 / c_factor)
+    rho0          reference density of the fluid [kg/m^3]
+    gamma         Tait exponent
+    alpha         artificial viscosity coefficient (0 = off)
+    diffusion     density diffusion: off, molteni (Molteni & Colagrossi 2009) or
+                  antuono (renormalised gradient, Antuono et al. 2010)
+    delta         density diffusion coefficient
+    reinit        density re-initialisation: off, shepard or mls (Colagrossi & Landrini 2003)
+    reinit_every  steps between re-initialisations
+    cfl           acoustic Courant number in dt <= cfl h / (c0 + max|u|)
+    force_cfl     C_f in dt <= C_f sqrt(h / max|a|)
+    """
+
+    kernel: str = "wendland_c2"
+    h_ratio: float = 1.5
+    c_factor: float = 10.0
+    rho0: float = 1000.0
+    gamma: float = 7.0
+    alpha: float = 0.01
+    diffusion: str = "antuono"
+    delta: float = 0.1
+    reinit: str = "off"
+    reinit_every: int = 30
+    cfl: float = 0.25
+    force_cfl: float = 0.25
+
+    def __post_init__(self):
+        self.validate()
+
+    def validate(self) -> None:
+        def choice(name, options):
+            value = getattr(self, name)
+            if value not in options:
+                raise CaseError(name, f"{value!r} is not one of {', '.join(options)}")
+
+        def number(name, lo, hi, lo_open=False, integer=False):
+            value = getattr(self, name)
+            kind = int if integer else (int, float)
+            if isinstance(value, bool) or not isinstance(value, kind):
+                raise CaseError(name, f"expected {'an integer' if integer else 'a number'}, "
+                                      f"got {type(value).__name__}")
+            if not math.isfinite(value) or value < lo or value > hi or (lo_open and value == lo):
+                bracket = "(" if lo_open else "["
+                raise CaseError(name, f"{value} is outside {bracket}{lo}, {hi}]")
+
+        choice("kernel", KERNELS)
+        choice("diffusion", DIFFUSION_FORMS)
+        choice("reinit", REINIT_FORMS)
+        number("h_ratio", 1.2, 2.0)
+        number("c_factor", 3.0, 200.0)
+        number("rho0", 0.0, 1e5, lo_open=True)
+        number("gamma", 1.0, 10.0, lo_open=True)
+        number("alpha", 0.0, 1.0)
+        number("delta", 0.0, 1.0)
+        number("reinit_every", 1, 100000, integer=True)
+        number("cfl", 0.0, 0.5, lo_open=True)
+        number("force_cfl", 0.0, 0.5, lo_open=True)
+
+    @property
+    def support_factor(self) -> float:
+        """Kernel support radius in units of h."""
+        return KERNEL_SUPPORT[self.kernel]
+
+    def wall_layers(self) -> int:
+        """Dummy-particle layers needed to fill the kernel support next to a wall."""
+        return math.ceil(self.support_factor * self.h_ratio - 1e-9)
+
+    def replace(self, **changes) -> "Scheme":
+        return dataclasses.replace(self, **changes)
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "Scheme":
+        known = {f.name for f in dataclasses.fields(cls)}
+        for key in values:
+            if key not in known:
+                raise CaseError(key, f"unknown scheme option (known: {', '.join(sorted(known))})")
+        return cls(**values)

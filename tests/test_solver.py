@@ -1,0 +1,105 @@
+"""Solver contract: validated options, typed failures that keep the last good state,
+thread control and prescribed body motion."""
+
+import numpy as np
+import pytest
+
+from pysph_f import (BODY, FLUID, WALL, CaseError, Domain, HarmonicMotion, NonFiniteStateError,
+                     ParticleLeftDomainError, ParticleSet, Scheme, Solver, set_threads, threads)
+from pysph_f.lattice import block
+
+
+@pytest.mark.parametrize("option, value", [
+    ("kernel", "gaussian"), ("h_ratio", 0.9), ("h_ratio", 2.5), ("c_factor", 1.0),
+    ("alpha", -0.1), ("diffusion", "fick"), ("delta", 2.0), ("reinit", "always"),
+    ("reinit_every", 0), ("reinit_every", 2.5), ("cfl", 0.0), ("cfl", 0.9),
+    ("force_cfl", -1.0), ("gamma", 0.0), ("rho0", -1000.0), ("h_ratio", "wide"),
+])
+def test_invalid_scheme_option_names_the_option(option, value):
+    with pytest.raises(ValueError, match=option):
+        Scheme(**{option: value})
+
+
+def test_unknown_scheme_option_is_rejected():
+    with pytest.raises(CaseError, match="viscosity"):
+        Scheme.from_dict({"viscosity": 1e-6})
+
+
+def small_block(u=0.0, v=0.0, n=10, dx=0.01):
+    x, y = block(0.0, 0.0, n * dx, n * dx, dx)
+    return ParticleSet(x=x, y=y, u=np.full(x.size, u), v=np.full(x.size, v),
+                       rho=np.full(x.size, 1000.0), p=np.zeros(x.size),
+                       m=np.full(x.size, 1000.0 * dx * dx), kind=np.full(x.size, FLUID))
+
+
+def test_particle_leaving_domain_raises_and_keeps_last_good_state():
+    particles = small_block(u=2.0)
+    solver = Solver(particles, Scheme(), dx=0.01, c0=20.0,
+                    domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0))
+    with pytest.raises(ParticleLeftDomainError) as failure:
+        solver.advance_to(1.0)
+    error = failure.value
+    assert 0 < error.time < 1.0 and error.step > 0
+    assert error.particle_id in set(particles.id.tolist())
+    assert error.time == solver.t
+    # the kept state is the last good one: everything still inside the box
+    assert particles.x.max() <= 0.2 and np.all(np.isfinite(particles.x))
+
+
+def test_non_finite_state_raises():
+    particles = small_block()
+    particles.rho[3] = np.nan
+    solver = Solver(particles, Scheme(), dx=0.01, c0=20.0,
+                    domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0))
+    with pytest.raises((NonFiniteStateError,)):
+        solver.advance_to(0.1)
+
+
+def test_particles_outside_domain_rejected_before_running():
+    with pytest.raises(CaseError, match="domain"):
+        Solver(small_block(), Scheme(), dx=0.01, c0=20.0,
+               domain=Domain((0.05, 0.0), (0.2, 0.2)))
+
+
+def test_thread_count_is_honoured():
+    before = threads()
+    try:
+        set_threads(1)
+        assert threads() == 1
+        set_threads(2)
+        assert threads() == 2
+    finally:
+        set_threads(before)
+
+
+def test_body_particles_follow_the_prescribed_motion():
+    """Body particles are placed by the core at x_ref + X(t) at every sub-step."""
+    fluid = small_block(n=6)
+    xb, yb = block(-0.03, -0.03, 0.12, 0.03, 0.01)
+    body = ParticleSet(x=xb, y=yb, u=np.zeros(xb.size), v=np.zeros(xb.size),
+                       rho=np.full(xb.size, 1000.0), p=np.zeros(xb.size),
+                       m=np.full(xb.size, 0.1), kind=np.full(xb.size, BODY))
+    particles = ParticleSet.concatenate([fluid, body])
+    motion = HarmonicMotion.sway(amplitude=0.01, period=0.2)
+    solver = Solver(particles, Scheme(), dx=0.01, c0=20.0,
+                    domain=Domain((-0.2, -0.2), (0.3, 0.3)), gravity=(0.0, 0.0), motion=motion)
+    solver.advance_to(0.037)
+    ps = solver.particles
+    is_body = ps.kind == BODY
+    shift = motion.position(0.037)[0]
+    np.testing.assert_allclose(ps.x[is_body], ps.x_ref[is_body] + shift, atol=1e-14)
+    np.testing.assert_allclose(ps.y[is_body], ps.y_ref[is_body], atol=1e-14)
+    velocity = 0.01 * 2 * np.pi / 0.2 * np.cos(2 * np.pi * 0.037 / 0.2)
+    np.testing.assert_allclose(ps.u[is_body], velocity, rtol=1e-12)
+
+
+def test_fixed_walls_never_move():
+    from pysph_f.scenes import HydrostaticTank
+    tank = HydrostaticTank(resolution=10)
+    solver = tank.solver()
+    walls_before = solver.particles.by_id()
+    solver.advance_to(0.05)
+    after = solver.particles.by_id()
+    wall = after.kind == WALL
+    np.testing.assert_array_equal(after.x[wall], walls_before.x[wall])
+    np.testing.assert_array_equal(after.u[wall], 0.0)
