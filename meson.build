@@ -55,21 +55,11 @@ py.extension_module('_core',
   subdir: 'pysph_f',
   install: true)
 
-py.install_sources(
-  'pysph_f/__init__.py',
-  'pysph_f/__main__.py',
-  'pysph_f/errors.py',
-  'pysph_f/particles.py',
-  'pysph_f/scheme.py',
-  'pysph_f/motion.py',
-  'pysph_f/probes.py',
-  'pysph_f/solver.py',
-  'pysph_f/lattice.py',
-  subdir: 'pysph_f')
-py.install_sources(
-  'pysph_f/scenes/__init__.py',
-  'pysph_f/scenes/hydrostatic.py',
-  subdir: 'pysph_f/scenes')
+# The whole Python package, and the built-in case files as package data.
+install_subdir('pysph_f', install_dir: py.get_install_dir(),
+  exclude_directories: ['__pycache__'])
+install_subdir('cases', install_dir: py.get_install_dir() / 'pysph_f',
+  exclude_directories: ['__pycache__'])
 
 fortran_tests = executable('sph_core_tests',
   'fortran/tests/test_driver.f90',

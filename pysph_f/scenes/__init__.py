@@ -1,5 +1,6 @@
 """Scenes: each owns its geometry, its probes and its comparison with references."""
 
+from .base import Scene
 from .hydrostatic import HydrostaticTank
 
-__all__ = ["HydrostaticTank"]
+__all__ = ["HydrostaticTank", "Scene"]

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
@@ -18,7 +19,8 @@ from ..lattice import block, box_walls
 from ..particles import FLUID, WALL, ParticleSet
 from ..probes import Probe
 from ..scheme import Scheme
-from ..solver import Domain, Solver
+from ..solver import Domain
+from .base import Scene
 
 
 def hydrostatic_density(depth_below_surface: np.ndarray, rho0: float, c0: float,
@@ -28,7 +30,7 @@ def hydrostatic_density(depth_below_surface: np.ndarray, rho0: float, c0: float,
 
 
 @dataclass
-class HydrostaticTank:
+class HydrostaticTank(Scene):
     """Water of depth H at rest in a tank of the given width (walls on bed and sides).
 
     depth         water depth H [m]
@@ -36,14 +38,20 @@ class HydrostaticTank:
     resolution    H / dx, particles across the depth
     wall_height   height of the side walls [m] (default 1.5 H)
     gravity       g [m/s^2]
+    t_end_star    end time of the standard run, in units of sqrt(H / g)
     scheme        numerical scheme
     """
+
+    name: ClassVar[str] = "hydrostatic"
+    description: ClassVar[str] = ("still water in a tank, against the exact hydrostatic "
+                                  "pressure (the core's acceptance case)")
 
     depth: float = 1.0
     width: float = 2.0
     resolution: int = 40
     wall_height: float | None = None
     gravity: float = 9.81
+    t_end_star: float = 50.0
     scheme: Scheme = field(default_factory=Scheme)
 
     def __post_init__(self):
@@ -62,6 +70,8 @@ class HydrostaticTank:
             raise CaseError("resolution", "too coarse: the tank is narrower than two kernel supports")
         if not self.gravity > 0:
             raise CaseError("gravity", f"must be positive, got {self.gravity}")
+        if not self.t_end_star > 0:
+            raise CaseError("t_end_star", f"must be positive, got {self.t_end_star}")
 
     @property
     def dx(self) -> float:
@@ -73,13 +83,17 @@ class HydrostaticTank:
         return math.sqrt(self.gravity * self.depth)
 
     @property
-    def c0(self) -> float:
-        return self.scheme.c_factor * self.reference_speed
-
-    @property
     def time_scale(self) -> float:
         """sqrt(H / g): times are reported as t sqrt(g / H)."""
         return math.sqrt(self.depth / self.gravity)
+
+    @property
+    def default_t_end(self) -> float:
+        return self.t_end_star * self.time_scale
+
+    @property
+    def default_probe_interval(self) -> float:
+        return 0.1 * self.time_scale
 
     def particles(self) -> ParticleSet:
         dx, rho0 = self.dx, self.scheme.rho0
@@ -104,13 +118,6 @@ class HydrostaticTank:
         return [Probe.pressure("p_bed_centre", 0.5 * self.width, 0.5 * self.dx),
                 Probe.elevation("eta_centre", 0.5 * self.width, 0.0, self.wall_height),
                 *Probe.energies()]
-
-    def solver(self, probe_interval: float | None = None) -> Solver:
-        if probe_interval is None:
-            probe_interval = 0.1 * self.time_scale
-        return Solver(self.particles(), self.scheme, self.dx, self.c0, self.domain(),
-                      gravity=(0.0, -self.gravity), probes=self.probes(),
-                      probe_interval=probe_interval)
 
     # --- comparison with the exact solution ---------------------------------
 

@@ -1,0 +1,95 @@
+"""What every scene provides: geometry, probes, scales and a ready solver.
+
+A scene is a dataclass of physical parameters (validated in __post_init__, raising
+CaseError that names the parameter) plus a ``scheme``. The command line, the case
+files and the output machinery only use the interface below.
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+from typing import ClassVar
+
+from ..motion import Motion
+from ..particles import ParticleSet
+from ..probes import Probe
+from ..scheme import Scheme
+from ..solver import Domain, Solver
+
+
+class Scene(ABC):
+    #: name of the built-in case (``pysph-f run NAME``)
+    name: ClassVar[str]
+    #: one line for ``pysph-f cases``
+    description: ClassVar[str]
+
+    scheme: Scheme
+    gravity: float
+
+    @property
+    @abstractmethod
+    def dx(self) -> float:
+        """Particle spacing [m]."""
+
+    @property
+    @abstractmethod
+    def reference_speed(self) -> float:
+        """Largest expected flow speed [m/s]; c0 = scheme.c_factor * reference_speed."""
+
+    @property
+    @abstractmethod
+    def time_scale(self) -> float:
+        """Time unit of the scene's non-dimensional results [s]."""
+
+    @property
+    @abstractmethod
+    def default_t_end(self) -> float:
+        """Physical end time of the standard run [s]."""
+
+    @abstractmethod
+    def particles(self) -> ParticleSet:
+        """Initial particles: fluid, walls and bodies."""
+
+    @abstractmethod
+    def domain(self) -> Domain:
+        """Box the fluid must stay in."""
+
+    @abstractmethod
+    def probes(self) -> list[Probe]:
+        """Probes sampled inside the step loop."""
+
+    @property
+    def c0(self) -> float:
+        return self.scheme.c_factor * self.reference_speed
+
+    @property
+    def default_probe_interval(self) -> float:
+        return 0.01 * self.time_scale
+
+    def motion(self) -> Motion | None:
+        """Prescribed motion of the body particles, if any."""
+        return None
+
+    def solver(self, probe_interval: float | None = None) -> Solver:
+        interval = self.default_probe_interval if probe_interval is None else probe_interval
+        return Solver(self.particles(), self.scheme, self.dx, self.c0, self.domain(),
+                      gravity=(0.0, -self.gravity), motion=self.motion(),
+                      probes=self.probes(), probe_interval=interval)
+
+    def warnings(self) -> list[str]:
+        """Non-fatal concerns about the parameters (for example a low sound speed)."""
+        mach = 1.0 / self.scheme.c_factor
+        if mach > 0.1 + 1e-12:
+            return [f"scheme.c_factor = {self.scheme.c_factor}: the Mach number "
+                    f"{mach:.2f} exceeds 0.1, density errors will exceed about 1 %"]
+        return []
+
+    def summary(self) -> dict:
+        """Derived quantities worth recording with a run."""
+        return {"dx": self.dx, "h": self.scheme.h_ratio * self.dx, "c0": self.c0,
+                "reference_speed": self.reference_speed, "time_scale": self.time_scale,
+                "mach": self.reference_speed / self.c0,
+                "acoustic_dt": self.scheme.cfl * self.scheme.h_ratio * self.dx / self.c0,
+                "estimated_steps": math.ceil(self.default_t_end * self.c0
+                                             / (self.scheme.cfl * self.scheme.h_ratio * self.dx))}
