@@ -24,6 +24,7 @@ core_sources = files(
   'fortran/core/sph_probes.f90',
   'fortran/core/sph_integrator.f90',
   'fortran/core/sph_diagnostics.f90',
+  'fortran/core/sph_timing.f90',
 )
 core_includes = include_directories('fortran/core')
 

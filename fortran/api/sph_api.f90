@@ -249,3 +249,65 @@ subroutine kernel_moments(n, kernel, h, x, y, volume, box_lo_x, box_lo_y, box_hi
                           [periodic_x /= 0, periodic_y /= 0], gradient_x, gradient_y, &
                           m11, m12, m21, m22, status)
 end subroutine kernel_moments
+
+! Time the core's passes on a particle set (benchmarks): seconds per cell sort, per
+! rate evaluation and per floor loop (distance and kernel gradient only).
+subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, gravity_y, &
+                       alpha, diffusion, delta, cfl, box_lo_x, box_lo_y, box_hi_x, box_hi_y, &
+                       n_repeat, sort_seconds, rates_seconds, floor_seconds, status)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT
+    use sph_particles, only: particle_state_t, allocate_state
+    use sph_cell_list, only: cell_list_t, allocate_cell_list
+    use sph_kernels, only: kernel_support_factor, kernel_is_valid
+    use sph_integrator, only: cell_skin
+    use sph_timing, only: time_pass_set => time_passes
+    implicit none
+    integer(c_int), intent(in) :: n, kernel, diffusion, n_repeat
+    real(c_double), intent(in) :: x(n), y(n), u(n), v(n), rho(n), m(n)
+    integer(c_int), intent(in) :: kind(n)
+    real(c_double), intent(in) :: h, c0, rho0, gamma, gravity_y, alpha, delta, cfl
+    real(c_double), intent(in) :: box_lo_x, box_lo_y, box_hi_x, box_hi_y
+    real(c_double), intent(out) :: sort_seconds, rates_seconds, floor_seconds
+    integer(c_int), intent(out) :: status
+    !f2py integer, intent(hide), depend(x) :: n = len(x)
+    !f2py threadsafe
+    type(particle_state_t) :: state
+    type(cell_list_t) :: cells
+    type(scheme_t) :: scheme
+    real(c_double) :: checksum
+    integer :: k
+
+    status = STATUS_INVALID_INPUT
+    sort_seconds = 0
+    rates_seconds = 0
+    floor_seconds = 0
+    if (.not. kernel_is_valid(kernel) .or. n_repeat < 1 .or. h <= 0 .or. c0 <= 0) return
+    scheme%kernel = kernel
+    scheme%h = h
+    scheme%c0 = c0
+    scheme%rho0 = rho0
+    scheme%gamma = gamma
+    scheme%gravity = [0.0_c_double, gravity_y]
+    scheme%alpha = alpha
+    scheme%diffusion = diffusion
+    scheme%delta = delta
+    scheme%cfl = cfl
+    call allocate_state(state, n)
+    state%x = x
+    state%y = y
+    state%u = u
+    state%v = v
+    state%rho = rho
+    state%p = 0
+    state%m = m
+    state%x_ref = x
+    state%y_ref = y
+    state%kind = kind
+    state%id = [(k, k = 0, n - 1)]
+    call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h + cell_skin(scheme), &
+                            [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], [.false., .false.], status)
+    if (status /= 0) return
+    call time_pass_set(state, cells, scheme, n_repeat, sort_seconds, rates_seconds, &
+                       floor_seconds, checksum, status)
+end subroutine time_passes

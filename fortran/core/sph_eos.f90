@@ -11,7 +11,14 @@ contains
 
     elemental real(wp) function tait_pressure(rho, rho0, c0, gamma)
         real(wp), intent(in) :: rho, rho0, c0, gamma
-        tait_pressure = rho0 * c0 * c0 / gamma * ((rho / rho0)**gamma - 1.0_wp)
+        real(wp) :: ratio_power
+        ! the integer power (three multiplications) avoids pow() for water's gamma = 7
+        if (gamma == 7.0_wp) then
+            ratio_power = (rho / rho0)**7
+        else
+            ratio_power = (rho / rho0)**gamma
+        end if
+        tait_pressure = rho0 * c0 * c0 / gamma * (ratio_power - 1.0_wp)
     end function tait_pressure
 
     !> Inverse of tait_pressure; pressures below -B (cavitation) are clamped to a

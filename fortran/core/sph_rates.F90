@@ -51,8 +51,9 @@ contains
 
 #include "sph_kernel_functions.inc"
 
-#define KERNEL_VALUE wendland_c2_value
-#define KERNEL_GRADIENT_FACTOR wendland_c2_gradient_factor
+#define KERNEL_SHAPE wendland_c2_shape
+#define KERNEL_GRADIENT_SHAPE wendland_c2_gradient_shape
+#define KERNEL_SIGMA (7.0_wp / (4.0_wp * pi))
 #define SUPPORT_FACTOR 2.0_wp
 #define BOUNDARY_NAME extrapolate_boundary_wendland_c2
 #define GRADIENT_NAME density_gradient_wendland_c2
@@ -66,8 +67,9 @@ contains
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 
-#define KERNEL_VALUE cubic_spline_value
-#define KERNEL_GRADIENT_FACTOR cubic_spline_gradient_factor
+#define KERNEL_SHAPE cubic_spline_shape
+#define KERNEL_GRADIENT_SHAPE cubic_spline_gradient_shape
+#define KERNEL_SIGMA (10.0_wp / (7.0_wp * pi))
 #define SUPPORT_FACTOR 2.0_wp
 #define BOUNDARY_NAME extrapolate_boundary_cubic_spline
 #define GRADIENT_NAME density_gradient_cubic_spline
@@ -81,8 +83,9 @@ contains
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 
-#define KERNEL_VALUE quintic_spline_value
-#define KERNEL_GRADIENT_FACTOR quintic_spline_gradient_factor
+#define KERNEL_SHAPE quintic_spline_shape
+#define KERNEL_GRADIENT_SHAPE quintic_spline_gradient_shape
+#define KERNEL_SIGMA (7.0_wp / (478.0_wp * pi))
 #define SUPPORT_FACTOR 3.0_wp
 #define BOUNDARY_NAME extrapolate_boundary_quintic_spline
 #define GRADIENT_NAME density_gradient_quintic_spline

@@ -1,5 +1,5 @@
 ! The passes of one rate evaluation that evaluate the kernel per pair, for one kernel.
-! Set before including: KERNEL_VALUE, KERNEL_GRADIENT_FACTOR, SUPPORT_FACTOR and the
+! Set before including: KERNEL_SHAPE, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR and the
 ! names BOUNDARY_NAME, GRADIENT_NAME, DISPATCH_NAME and the six RATES_* names.
 
     !> Adami, Hu & Adams (2012): boundary pressure extrapolated from the fluid,
@@ -12,13 +12,14 @@
         integer :: k, i, j, s, n_segments
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, support2, sx, sy, dx, dy, r2, w
+        real(wp) :: h_inv, support2, sx, sy, dx, dy, r2, w
         real(wp) :: sum_w, sum_pw, sum_rx, sum_ry, p_w
 
-        h = scheme%h
-        support2 = (SUPPORT_FACTOR * h)**2
+        ! the kernel's normalisation cancels in the ratio
+        h_inv = 1.0_wp / scheme%h
+        support2 = (SUPPORT_FACTOR * scheme%h)**2
         !$omp parallel do default(none) schedule(static) &
-        !$omp shared(state, cells, scheme, h, support2) &
+        !$omp shared(state, cells, scheme, h_inv, support2) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
         !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w)
         do k = 1, state%n_boundary
@@ -37,7 +38,7 @@
                     dy = sy - state%y(j)
                     r2 = dx * dx + dy * dy
                     if (r2 >= support2) cycle
-                    w = KERNEL_VALUE(sqrt(r2), h) * state%fluid_weight(j)
+                    w = KERNEL_SHAPE(sqrt(r2) * h_inv) * state%fluid_weight(j)
                     sum_w = sum_w + w
                     sum_pw = sum_pw + state%p(j) * w
                     sum_rx = sum_rx + state%rho(j) * dx * w
@@ -67,21 +68,21 @@
         integer :: k, i, j, s, n_segments
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, support2, sx, sy, dx, dy, r2, f, rhoi, drho_ij
-        real(wp) :: m11, m12, m21, m22, bx, by, det
+        real(wp) :: h_inv, gradient_norm, support2, sx, sy, dx, dy, r2, f, rhoi, drho_ij
+        real(wp) :: m11, m12, m22, bx, by, det
 
-        h = scheme%h
-        support2 = (SUPPORT_FACTOR * h)**2
+        h_inv = 1.0_wp / scheme%h
+        gradient_norm = KERNEL_SIGMA * h_inv**4
+        support2 = (SUPPORT_FACTOR * scheme%h)**2
         !$omp parallel do default(none) schedule(static) &
-        !$omp shared(state, cells, scheme, h, support2) &
+        !$omp shared(state, cells, scheme, h_inv, gradient_norm, support2) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
-        !$omp private(sx, sy, dx, dy, r2, f, rhoi, drho_ij, m11, m12, m21, m22, bx, by, det)
+        !$omp private(sx, sy, dx, dy, r2, f, rhoi, drho_ij, m11, m12, m22, bx, by, det)
         do k = 1, state%n_fluid
             i = state%fluid_index(k)
             rhoi = state%rho(i)
             m11 = 0.0_wp
             m12 = 0.0_wp
-            m21 = 0.0_wp
             m22 = 0.0_wp
             bx = 0.0_wp
             by = 0.0_wp
@@ -95,22 +96,22 @@
                     dy = sy - state%y(j)
                     r2 = dx * dx + dy * dy
                     if (r2 >= support2 .or. j == i) cycle
-                    f = KERNEL_GRADIENT_FACTOR(sqrt(r2), h) * state%volume(j) &
+                    f = KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * state%volume(j) &
                         * state%fluid_weight(j)
-                    ! grad W = f (dx, dy), x_j - x_i = -(dx, dy)
+                    ! grad W = f (dx, dy), x_j - x_i = -(dx, dy); M is symmetric
                     m11 = m11 - f * dx * dx
                     m12 = m12 - f * dx * dy
-                    m21 = m21 - f * dy * dx
                     m22 = m22 - f * dy * dy
                     drho_ij = state%rho(j) - rhoi
                     bx = bx + drho_ij * f * dx
                     by = by + drho_ij * f * dy
                 end do
             end do
-            det = m11 * m22 - m12 * m21
+            ! f above lacks gradient_norm; it cancels in M^-1 b but not in det
+            det = (m11 * m22 - m12 * m12) * gradient_norm**2
             if (abs(det) > 1.0e-2_wp) then
-                state%grad_rho_x(i) = (m22 * bx - m12 * by) / det
-                state%grad_rho_y(i) = (-m21 * bx + m11 * by) / det
+                state%grad_rho_x(i) = (m22 * bx - m12 * by) / (m11 * m22 - m12 * m12)
+                state%grad_rho_y(i) = (-m12 * bx + m11 * by) / (m11 * m22 - m12 * m12)
             else
                 state%grad_rho_x(i) = 0.0_wp
                 state%grad_rho_y(i) = 0.0_wp

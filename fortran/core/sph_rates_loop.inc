@@ -1,6 +1,6 @@
 ! One instantiation of the fused rate loop: continuity, momentum and, when compiled
 ! in, artificial viscosity and density diffusion. Set before including:
-!   RATES_NAME, KERNEL_GRADIENT_FACTOR, SUPPORT_FACTOR, WITH_AV (0/1),
+!   RATES_NAME, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR, WITH_AV (0/1),
 !   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono).
 ! Terms compiled out cost nothing: no flag is tested inside the loop.
 
@@ -12,7 +12,7 @@
         integer :: k, i, j, s, n_segments
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
+        real(wp) :: h, h_inv, gradient_norm, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
         real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij
         real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
         real(wp) :: av_coeff, diff_coeff
@@ -27,13 +27,15 @@
 #endif
 
         h = scheme%h
+        h_inv = 1.0_wp / h
+        gradient_norm = KERNEL_SIGMA * h_inv**4
         support2 = (SUPPORT_FACTOR * h)**2
         av_coeff = scheme%alpha * h * scheme%c0 * scheme%rho0
         diff_coeff = scheme%delta * h * scheme%c0
         max_acceleration = 0.0_wp
 
         !$omp parallel do default(none) schedule(static) &
-        !$omp shared(state, cells, scheme, h, support2, av_coeff, diff_coeff) &
+        !$omp shared(state, cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
         !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
         !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
@@ -79,7 +81,7 @@
                     dy = sy - state%y(j)
                     r2 = dx * dx + dy * dy
                     if (r2 >= support2 .or. j == i) cycle
-                    f = KERNEL_GRADIENT_FACTOR(sqrt(r2), h) * state%volume(j)
+                    f = gradient_norm * KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * state%volume(j)
                     gx = f * dx                   ! V_j grad_i W_ij
                     gy = f * dy
                     du_ij = state%u(j) - ui

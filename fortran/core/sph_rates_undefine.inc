@@ -1,6 +1,7 @@
 ! Clears the names set for one kernel's instantiation of sph_rates_kernel_passes.inc.
-#undef KERNEL_VALUE
-#undef KERNEL_GRADIENT_FACTOR
+#undef KERNEL_SHAPE
+#undef KERNEL_GRADIENT_SHAPE
+#undef KERNEL_SIGMA
 #undef SUPPORT_FACTOR
 #undef BOUNDARY_NAME
 #undef GRADIENT_NAME

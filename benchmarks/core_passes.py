@@ -1,0 +1,94 @@
+"""Cost of the core's passes against N and threads (issues 2 and 5).
+
+For a still-water tank of N fluid particles (with its wall layers), times inside
+Fortran: the cell sort (bin + permute), one full rate evaluation of the default
+scheme, and the floor loop (distance and kernel gradient only over the same pairs).
+Reports seconds per particle per pass, the spread of that cost across N, the
+2-thread speed-up, and the rate evaluation as a multiple of the floor.
+
+    python benchmarks/core_passes.py [--sizes 1e4 1e5 1e6] [--repeat 20] [--csv FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+
+import numpy as np
+
+from pysph_f import _core, set_threads, threads
+from pysph_f.scheme import DIFFUSION_FORMS, KERNELS, Scheme
+from pysph_f.scenes import HydrostaticTank
+
+
+def tank_with(n_fluid: int, scheme: Scheme) -> HydrostaticTank:
+    """A tank of width 2H holding about n_fluid particles (2 resolution^2)."""
+    resolution = max(8, int(round(math.sqrt(n_fluid / 2.0))))
+    return HydrostaticTank(depth=1.0, width=2.0, resolution=resolution, scheme=scheme)
+
+
+def time_tank(tank: HydrostaticTank, repeat: int) -> dict:
+    ps = tank.particles()
+    lo, hi = tank.domain().lo, tank.domain().hi
+    s = tank.scheme
+    sort_s, rates_s, floor_s, status = _core.time_passes(
+        ps.x, ps.y, ps.u, ps.v, ps.rho, ps.m, ps.kind, KERNELS[s.kernel], s.h_ratio * tank.dx,
+        tank.c0, s.rho0, s.gamma, -tank.gravity, s.alpha, DIFFUSION_FORMS[s.diffusion],
+        s.delta, s.cfl, lo[0], lo[1], hi[0], hi[1], repeat)
+    if status != 0:
+        raise RuntimeError(f"time_passes failed with status {status}")
+    return dict(n=len(ps), n_fluid=ps.n_fluid, sort_s=sort_s, rates_s=rates_s, floor_s=floor_s)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=float, nargs="+", default=[1e4, 1e5, 1e6])
+    parser.add_argument("--repeat", type=int, default=20)
+    parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--csv", default=None)
+    args = parser.parse_args(argv)
+    scheme = Scheme()
+    rows = []
+    original_threads = threads()
+    for size in args.sizes:
+        tank = tank_with(int(size), scheme)
+        # fewer repeats for big N, same total work
+        repeat = max(2, int(args.repeat * 1e4 / size))
+        for n_threads in args.threads:
+            set_threads(n_threads)
+            row = time_tank(tank, repeat)
+            row.update(threads=n_threads, repeat=repeat)
+            rows.append(row)
+            print(f"N={row['n']:>8d} fluid={row['n_fluid']:>8d} threads={n_threads} "
+                  f"sort {row['sort_s'] / row['n'] * 1e9:7.1f} ns/particle  "
+                  f"rates {row['rates_s'] / row['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
+                  f"floor {row['floor_s'] / row['n_fluid'] * 1e9:7.1f}  "
+                  f"rates/floor {row['rates_s'] / row['floor_s']:.2f}", flush=True)
+    set_threads(original_threads)
+
+    print("\nsummary")
+    for n_threads in args.threads:
+        mine = [r for r in rows if r["threads"] == n_threads]
+        sort_cost = [r["sort_s"] / r["n"] for r in mine]
+        rate_cost = [r["rates_s"] / r["n_fluid"] for r in mine]
+        print(f"  threads={n_threads}: sort cost spread across N {max(sort_cost) / min(sort_cost):.2f}x,"
+              f" rate cost spread {max(rate_cost) / min(rate_cost):.2f}x")
+    for size in sorted({r["n"] for r in rows}):
+        by_threads = {r["threads"]: r for r in rows if r["n"] == size}
+        if 1 in by_threads and 2 in by_threads:
+            speedup = by_threads[1]["rates_s"] / by_threads[2]["rates_s"]
+            print(f"  N={size}: rates speed-up 2 threads / 1 thread = {speedup:.2f} "
+                  f"(efficiency {speedup / 2:.0%}); sort speed-up "
+                  f"{by_threads[1]['sort_s'] / by_threads[2]['sort_s']:.2f}")
+    if args.csv:
+        with open(args.csv, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,109 @@
+!> Timings of the core's passes for the benchmarks, measured inside Fortran so that
+!> no Python overhead enters: the cell sort, one full rate evaluation, and the floor
+!> of a rate evaluation, a bare loop over the same pairs computing only the distance
+!> and the kernel gradient.
+module sph_timing
+    use sph_kinds, only: wp
+    use sph_kernels, only: kernel_support_factor
+    use sph_scheme, only: scheme_t
+    use sph_particles, only: particle_state_t
+    use sph_cell_list, only: cell_list_t, neighbour_segments, MAX_SEGMENTS
+    use sph_rates, only: compute_rates
+    use sph_integrator, only: sort_particles
+    !$ use omp_lib, only: omp_get_wtime
+    implicit none
+    private
+
+    public :: time_passes
+
+contains
+
+    real(wp) function wall_clock()
+        integer(kind=8) :: ticks, rate
+        call system_clock(ticks, rate)
+        wall_clock = real(ticks, wp) / real(rate, wp)
+        !$ wall_clock = omp_get_wtime()
+    end function wall_clock
+
+    !> Seconds per call of each pass, averaged over n_repeat calls; `checksum` keeps
+    !> the floor loop from being optimised away.
+    subroutine time_passes(state, cells, scheme, n_repeat, sort_seconds, rates_seconds, &
+                           floor_seconds, checksum, status)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(inout) :: cells
+        type(scheme_t), intent(in) :: scheme
+        integer, intent(in) :: n_repeat
+        real(wp), intent(out) :: sort_seconds, rates_seconds, floor_seconds, checksum
+        integer, intent(out) :: status
+        real(wp) :: started, max_acceleration
+        integer :: k
+
+        started = wall_clock()
+        do k = 1, n_repeat
+            call sort_particles(state, cells, status)
+            if (status /= 0) return
+        end do
+        sort_seconds = (wall_clock() - started) / n_repeat
+
+        started = wall_clock()
+        do k = 1, n_repeat
+            call compute_rates(state, cells, scheme, max_acceleration)
+        end do
+        rates_seconds = (wall_clock() - started) / n_repeat
+
+        checksum = 0.0_wp
+        started = wall_clock()
+        do k = 1, n_repeat
+            checksum = checksum + floor_pass(state, cells, scheme)
+        end do
+        floor_seconds = (wall_clock() - started) / n_repeat
+    end subroutine time_passes
+
+    !> The same pair loop as the rates (fluid particles, cell segments, support test),
+    !> doing only r and grad W. Wendland C2 inline, as the rates' default variant.
+    real(wp) function floor_pass(state, cells, scheme) result(total)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+        integer :: k, i, j, s, n_segments
+        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
+        real(wp) :: h, support2, sx, sy, dx, dy, r2, f, gx, gy, t, norm
+        real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
+
+        h = scheme%h
+        support2 = (kernel_support_factor(scheme%kernel) * h)**2
+        norm = -35.0_wp / (4.0_wp * pi * h**4)
+        total = 0.0_wp
+        !$omp parallel do default(none) schedule(static) &
+        !$omp shared(state, cells, h, support2, norm) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp private(sx, sy, dx, dy, r2, f, gx, gy, t) reduction(+: total)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            gx = 0.0_wp
+            gy = 0.0_wp
+            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
+                                    shift_x, shift_y)
+            do s = 1, n_segments
+                sx = state%x(i) - shift_x(s)
+                sy = state%y(i) - shift_y(s)
+                do j = first(s), last(s)
+                    dx = sx - state%x(j)
+                    dy = sy - state%y(j)
+                    r2 = dx * dx + dy * dy
+                    if (r2 >= support2 .or. j == i) cycle
+                    t = max(1.0_wp - 0.5_wp * sqrt(r2) / h, 0.0_wp)
+                    f = norm * t**3
+                    gx = gx + f * dx
+                    gy = gy + f * dy
+                end do
+            end do
+            state%du(i) = gx
+            state%dv(i) = gy
+            total = total + gx + gy
+        end do
+        !$omp end parallel do
+    end function floor_pass
+
+end module sph_timing
