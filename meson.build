@@ -58,7 +58,13 @@ py.extension_module('_core',
 
 # The whole Python package, and the built-in case files as package data.
 install_subdir('pysph_f', install_dir: py.get_install_dir(),
-  exclude_directories: ['__pycache__'])
+  exclude_directories: ['__pycache__'], exclude_files: ['_revision.py.in'])
+
+# The git revision of the build, recorded in every output file ('unknown' outside git).
+vcs_tag(input: 'pysph_f/_revision.py.in', output: '_revision.py',
+  command: ['git', 'describe', '--always', '--dirty', '--abbrev=40'],
+  fallback: 'unknown',
+  install: true, install_dir: py.get_install_dir() / 'pysph_f')
 install_subdir('cases', install_dir: py.get_install_dir() / 'pysph_f',
   exclude_directories: ['__pycache__'])
 

@@ -1,0 +1,62 @@
+"""Checkpoints: everything a restart needs to continue a run exactly.
+
+The particles are stored in the order the core left them (cell order), with every
+field including the body-frame positions, so that the continued run performs the
+same floating-point operations in the same order as an uninterrupted one. The file
+is written beside its final name and renamed into place: a crash while writing
+leaves the previous checkpoint intact.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from ..particles import INT_FIELDS, REAL_FIELDS, ParticleSet
+from .atomic import replaced_atomically
+
+CLOCK_KEYS = ("t", "step", "steps_since_reinit", "next_probe_time")
+
+
+@dataclass
+class Checkpoint:
+    """particles in core order; clock as Solver.clock(); the probe samples so far;
+    ``state``: whatever else the run driver must restore (a JSON-able dict)."""
+
+    particles: ParticleSet
+    clock: dict
+    probe_times: np.ndarray
+    probe_values: np.ndarray
+    probe_names: list[str]
+    state: dict
+
+
+def write_checkpoint(path: Path, checkpoint: Checkpoint) -> None:
+    with replaced_atomically(path) as temporary:
+        with h5py.File(temporary, "w", locking=False) as file:
+            particles = file.create_group("particles")
+            for name, values in checkpoint.particles.fields().items():
+                particles.create_dataset(name, data=values)
+            for key in CLOCK_KEYS:
+                file.attrs[key] = checkpoint.clock[key]
+            probes = file.create_group("probes")
+            probes.create_dataset("time", data=checkpoint.probe_times)
+            probes.create_dataset("values", data=checkpoint.probe_values)
+            probes.attrs["names"] = json.dumps(checkpoint.probe_names)
+            file.attrs["state"] = json.dumps(checkpoint.state)
+
+
+def read_checkpoint(path: Path) -> Checkpoint:
+    with h5py.File(path, "r", locking=False) as file:
+        particles = ParticleSet(**{name: file["particles"][name][...]
+                                   for name in REAL_FIELDS + INT_FIELDS})
+        clock = {key: file.attrs[key].item() for key in CLOCK_KEYS}
+        probes = file["probes"]
+        return Checkpoint(particles=particles, clock=clock,
+                          probe_times=probes["time"][...], probe_values=probes["values"][...],
+                          probe_names=json.loads(probes.attrs["names"]),
+                          state=json.loads(file.attrs["state"]))
