@@ -1,0 +1,268 @@
+"""The run driver: declared output, checkpoints, summary, crash safety and restart.
+
+The case declares what is written and how often ([output] interval, fields,
+checkpoint_every); the driver advances the solver from one output time to the next
+(the step loop runs in Fortran in between) and writes, at every output time:
+
+- a snapshot, appended to the H5Part file, which is closed again right away, so a run
+  killed at any moment leaves every completed snapshot readable;
+- the probe series so far (HDF5 /probes and probes.csv) and the XDMF index;
+- every ``checkpoint_every`` outputs, a checkpoint (written beside its name, then
+  renamed) and summary.json with status "running".
+
+A failing step (:class:`~pysph_f.errors.SimulationError`) stops the run: the last
+good state is written as a final snapshot and the summary's status names the cause.
+:func:`restart_run` continues from the last checkpoint; since the output times are
+fixed multiples of the interval, the continued run stops the step loop at the same
+times as an uninterrupted one and reproduces it to round-off.
+
+The files of a run directory are described in :mod:`pysph_f.io.run_directory`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import math
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+from . import _core
+from .cases import Case, apply_overrides, case_from_document
+from .errors import CaseError, SimulationError
+from .io.atomic import write_text_atomically
+from .io.checkpoint import Checkpoint, read_checkpoint, write_checkpoint
+from .io.h5part import SnapshotWriter, step_count
+from .io.probe_csv import write_probe_csv
+from .io.run_directory import RunDirectory
+from .io.toml_writer import toml_text
+from .io.xdmf import write_xdmf
+from .particles import BODY, FLUID, WALL, ParticleSet
+from .progress import ProgressDisplay
+from .provenance import provenance
+from .solver import Solver, StepStats, threads
+from .summary import run_summary, write_summary
+
+#: the keys a restart may change: how far to run and what to write, never the physics
+RESTART_SECTIONS = ("output",)
+RESTART_KEYS = ("run.t_end",)
+
+
+@dataclass
+class RunResult:
+    """``status`` is "ok", "interrupted" or the failure cause; ``failure`` the error."""
+
+    status: str
+    summary: dict
+    directory: RunDirectory
+    case: Case
+    failure: SimulationError | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+@dataclass
+class Schedule:
+    """Output times origin + k * interval, k = 1, 2, ..., and the run's end."""
+
+    origin: float
+    interval: float
+    t_end: float
+
+    def next_time(self, t: float) -> float:
+        # the 1e-9 absorbs round-off in t - origin: t sits exactly on the last output
+        k = math.floor((t - self.origin) / self.interval + 1e-9) + 1
+        return min(self.origin + k * self.interval, self.t_end)
+
+
+def output_particles(solver: Solver) -> ParticleSet:
+    """The particles as written: fluid pressure from the equation of state at the
+    current density (the core last evaluated it at the predictor stage)."""
+    particles = solver.particles.copy()
+    fluid = particles.kind == FLUID
+    scheme = solver.scheme
+    particles.p[fluid] = _core.eos_pressure(particles.rho[fluid], scheme.rho0, solver.c0,
+                                            scheme.gamma)
+    return particles
+
+
+def _run_metadata(case: Case, solver: Solver, resolved: dict) -> dict:
+    scene, kind = case.scene, solver.particles.kind
+    return {
+        "case_name": case.name, "scene": scene.name,
+        "case": resolved, "case_toml": toml_text(resolved),
+        "scheme": scene.scheme.as_dict(), "scene_summary": scene.summary(),
+        "dx": solver.dx, "h": solver.h, "c0": solver.c0, "rho0": scene.scheme.rho0,
+        "gamma": scene.scheme.gamma, "kernel": scene.scheme.kernel,
+        "gravity": list(solver.gravity), "time_scale": scene.time_scale,
+        "domain_lo": list(solver.domain.lo), "domain_hi": list(solver.domain.hi),
+        "n_fluid": int((kind == FLUID).sum()), "n_wall": int((kind == WALL).sum()),
+        "n_body": int((kind == BODY).sum()),
+        "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        **provenance(),
+    }
+
+
+class _Run:
+    """One session of a run (the first, or one after a restart)."""
+
+    def __init__(self, case: Case, solver: Solver, directory: RunDirectory,
+                 schedule: Schedule, n_snapshots: int, restarts: int, wall_before: float,
+                 progress: ProgressDisplay | None):
+        self.case = case
+        self.solver = solver
+        self.directory = directory
+        self.schedule = schedule
+        self.n_snapshots = n_snapshots
+        self.restarts = restarts
+        self.wall_before = wall_before
+        self.progress = progress
+        self.writer = SnapshotWriter(directory.snapshots, case.output.fields)
+        self.started = time.perf_counter()
+
+    @property
+    def wall_seconds(self) -> float:
+        return self.wall_before + time.perf_counter() - self.started
+
+    def snapshot(self, attributes: dict | None = None) -> None:
+        solver = self.solver
+        self.writer.write_step(output_particles(solver), solver.t, solver.step, attributes)
+        self.n_snapshots += 1
+        self.writer.write_probes(solver.series)
+        write_probe_csv(self.directory.probe_csv, solver.series)
+        write_xdmf(self.directory.snapshots, self.directory.xdmf)
+
+    def checkpoint(self) -> None:
+        solver = self.solver
+        state = {"case": self.case.resolved(), "schedule": dataclasses.asdict(self.schedule),
+                 "n_snapshots": self.n_snapshots, "restarts": self.restarts,
+                 "wall_s": self.wall_seconds, "stats": dataclasses.asdict(solver.stats)}
+        write_checkpoint(self.directory.checkpoint, Checkpoint(
+            particles=solver.particles, clock=solver.clock(), probe_times=solver.series.times,
+            probe_values=solver.series.values, probe_names=solver.series.names, state=state))
+        self.write_summary("running")
+
+    def write_summary(self, status: str, failure: SimulationError | None = None) -> dict:
+        extra = {"snapshots": self.n_snapshots, "restarts": self.restarts, "threads": threads(),
+                 **provenance()}
+        if failure is not None:
+            extra["failure"] = {"message": str(failure), "time": failure.time,
+                                "step": failure.step, "particle_id": failure.particle_id}
+        summary = run_summary(self.case.name, self.case.scene.name, self.solver,
+                              self.case.run.t_end, status, self.wall_seconds, extra)
+        write_summary(self.directory.summary_file, summary)
+        return summary
+
+    def advance(self) -> RunResult:
+        """Output loop from the solver's time to the case's end time."""
+        solver, every = self.solver, self.case.output.checkpoint_every
+        if self.progress:
+            self.progress.start(solver.t, solver.step)
+        try:
+            while solver.t < self.case.run.t_end:
+                solver.advance_to(self.schedule.next_time(solver.t))
+                self.snapshot()
+                # output k (k = 0 at the start) is a checkpoint when k is a multiple
+                if (self.n_snapshots - 1) % every == 0 or solver.t >= self.case.run.t_end:
+                    self.checkpoint()
+                if self.progress:
+                    self.progress.update(solver.t, solver.step)
+        except SimulationError as failure:
+            # the solver holds the last good state: keep it as the final snapshot
+            self.snapshot({"failure": str(failure)})
+            return RunResult(failure.cause, self.write_summary(failure.cause, failure),
+                             self.directory, self.case, failure)
+        except KeyboardInterrupt:
+            # the clock may lag the particles if the interrupt ended a core call: keep
+            # the last checkpoint as the restart point and write nothing else
+            return RunResult("interrupted", self.write_summary("interrupted"), self.directory,
+                             self.case)
+        finally:
+            if self.progress:
+                self.progress.update(solver.t, solver.step, final=True)
+        return RunResult("ok", self.write_summary("ok"), self.directory, self.case)
+
+
+def start_run(case: Case, out_dir, progress: ProgressDisplay | None = None) -> RunResult:
+    """Run ``case`` from t = 0, writing into ``out_dir`` (created; old run files in it
+    are replaced). The solver is built, and the geometry checked, before any file is
+    written: a CaseError leaves the folder untouched."""
+    solver = case.scene.solver(case.run.probe_interval)
+    directory = RunDirectory(out_dir)
+    directory.path.mkdir(parents=True, exist_ok=True)
+    directory.checkpoint.unlink(missing_ok=True)
+    directory.summary_file.unlink(missing_ok=True)
+    resolved = case.resolved()
+    write_text_atomically(directory.case_file, toml_text(
+        resolved, f"Resolved case {case.name}: every parameter, defaults included."))
+    run = _Run(case, solver, directory, Schedule(0.0, case.output.interval, case.run.t_end),
+               n_snapshots=0, restarts=0, wall_before=0.0, progress=progress)
+    run.writer.create(_run_metadata(case, solver, resolved))
+    run.snapshot()
+    run.checkpoint()
+    return run.advance()
+
+
+def _check_restart_overrides(overrides: list[str]) -> None:
+    for text in overrides:
+        target = text.partition("=")[0].strip()
+        if target not in RESTART_KEYS and target.split(".")[0] not in RESTART_SECTIONS:
+            raise CaseError(target, "cannot change on restart (the continued run must be the "
+                                    "same simulation); allowed: run.t_end, output.*")
+
+
+def restart_run(out_dir, overrides: list[str] = (),
+                progress_factory: Callable[[Case], ProgressDisplay | None] | None = None
+                ) -> RunResult:
+    """Continue the run in ``out_dir`` from its last checkpoint. ``overrides`` may
+    change run.t_end and the [output] keys; ``progress_factory`` makes the progress
+    display once the case is known."""
+    directory = RunDirectory(out_dir)
+    if not directory.checkpoint.exists():
+        raise CaseError(str(directory.path), "holds no checkpoint.h5 to restart from")
+    _check_restart_overrides(overrides)
+    checkpoint = read_checkpoint(directory.checkpoint)
+    state = checkpoint.state
+    document = state["case"]
+    apply_overrides(document, overrides)
+    case = case_from_document(document, document["case"]["name"])
+
+    solver = case.scene.solver(case.run.probe_interval)
+    if solver.series.names != checkpoint.probe_names:
+        raise CaseError("probes", f"the checkpoint's probes {checkpoint.probe_names} differ "
+                                  f"from the scene's {solver.series.names}")
+    solver.particles = checkpoint.particles
+    solver.set_clock(**checkpoint.clock)
+    solver.series.append(checkpoint.probe_times, checkpoint.probe_values)
+    solver.stats = StepStats(**state["stats"])
+
+    saved = Schedule(**state["schedule"])
+    if case.output.interval == saved.interval:
+        schedule = Schedule(saved.origin, saved.interval, case.run.t_end)
+    else:  # a new output interval counts from the restart time
+        schedule = Schedule(solver.t, case.output.interval, case.run.t_end)
+
+    resolved = case.resolved()
+    write_text_atomically(directory.case_file, toml_text(
+        resolved, f"Resolved case {case.name}: every parameter, defaults included."))
+    run = _Run(case, solver, directory, schedule, n_snapshots=state["n_snapshots"],
+               restarts=state["restarts"] + 1, wall_before=state["wall_s"],
+               progress=progress_factory(case) if progress_factory else None)
+    try:
+        intact = step_count(directory.snapshots) >= run.n_snapshots
+    except OSError:  # missing, or damaged beyond what HDF5 can open
+        intact = False
+    if intact:
+        # outputs written after the checkpoint are redone by the continued run
+        run.writer.truncate(run.n_snapshots)
+        run.writer.update_metadata({"case": resolved, "case_toml": toml_text(resolved),
+                                    "restarts": run.restarts})
+        run.writer.write_probes(solver.series)
+    else:  # snapshots lost or damaged: a new file, from the checkpoint on
+        run.writer.create(_run_metadata(case, solver, resolved))
+        run.n_snapshots = 0
+        run.snapshot()
+    return run.advance()
