@@ -1,0 +1,163 @@
+"""The ``pysph-f`` command line (also ``python -m pysph_f``).
+
+    pysph-f run CASE|FILE.toml [--out DIR] [--set section.key=value ...] [--threads N]
+    pysph-f run --restart DIR [--set run.t_end=... ...]
+    pysph-f cases
+    pysph-f plot DIR [--animation]
+    pysph-f info DIR
+
+Exit status: 0 done; 2 a bad case or command line (one line on stderr naming the key
+and the reason, before anything runs); 3 the simulation failed (the last good state
+is written and summary.json names the cause); 130 interrupted (restart it with
+--restart).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+from pathlib import Path
+
+from . import __version__
+from .cases import load_case
+from .errors import CaseError
+from .io.run_directory import RunDirectory
+from .progress import ProgressDisplay
+from .report import case_listing, run_report
+from .solver import set_threads
+
+EXIT_OK, EXIT_BAD_CASE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 2, 3, 130
+DEFAULT_RUNS_FOLDER = Path("runs")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line, like every other bad input."""
+
+    def error(self, message):
+        self.exit(EXIT_BAD_CASE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="pysph-f", description="Weakly compressible SPH for free-surface "
+                                                 "flows: run cases, inspect and plot runs.")
+    parser.add_argument("--version", action="version", version=f"pysph_f {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    run = commands.add_parser("run", help="run a case, or continue a run (--restart)")
+    run.add_argument("case", nargs="?", help="built-in case name (see `pysph-f cases`) "
+                                             "or a case file FILE.toml")
+    run.add_argument("--out", type=Path, help="output folder (default runs/CASE_NAME)")
+    run.add_argument("--set", dest="overrides", action="append", default=[],
+                     metavar="SECTION.KEY=VALUE", help="override a case key (repeatable)")
+    run.add_argument("--threads", type=int, help="OpenMP threads (default: OMP_NUM_THREADS)")
+    run.add_argument("--restart", type=Path, metavar="DIR",
+                     help="continue the run in DIR from its last checkpoint")
+    run.add_argument("--overwrite", action="store_true",
+                     help="replace the run already in the output folder")
+    run.add_argument("--no-plot", action="store_true", help="make no figures at the end")
+    run.add_argument("--quiet", action="store_true", help="no progress display")
+
+    commands.add_parser("cases", help="list the built-in cases and their parameters")
+
+    plot = commands.add_parser("plot", help="make the figures of a run")
+    plot.add_argument("directory", type=Path)
+    plot.add_argument("--animation", action="store_true",
+                      help="also an animation (mp4 with ffmpeg, else GIF)")
+
+    info = commands.add_parser("info", help="summarise a run")
+    info.add_argument("directory", type=Path)
+    return parser
+
+
+def _say(message: str) -> None:
+    print(f"pysph-f: {message}", file=sys.stderr)
+
+
+def _command_run(args) -> int:
+    # the run machinery imports h5py and matplotlib: only when running
+    from .post.figures import make_figures
+    from .run import restart_run, start_run
+
+    if args.threads is not None:
+        if args.threads < 1:
+            raise CaseError("--threads", f"must be >= 1, got {args.threads}")
+        set_threads(args.threads)
+    if args.restart is not None:
+        if args.case is not None or args.out is not None:
+            raise CaseError("--restart", "takes the run folder only: give no CASE nor --out")
+        directory = RunDirectory(args.restart)
+
+        def progress_for(case):
+            return None if args.quiet else ProgressDisplay(case.name, case.run.t_end,
+                                                           case.scene.time_scale)
+        result = restart_run(directory.path, args.overrides, progress_factory=progress_for)
+        case_figures, animation = result.case.output.figures, result.case.output.animation
+    else:
+        if args.case is None:
+            raise CaseError("run", "needs a CASE (see `pysph-f cases`) or --restart DIR")
+        case = load_case(args.case, args.overrides)
+        for warning in case.warnings:
+            _say(f"warning: {warning}")
+        directory = RunDirectory(args.out or DEFAULT_RUNS_FOLDER / case.name)
+        if directory.holds_run() and not args.overwrite:
+            raise CaseError(str(directory.path), "holds a run already: continue it with "
+                                                 f"--restart {directory.path}, or pass --overwrite")
+        if args.overwrite and directory.figures.is_dir():
+            shutil.rmtree(directory.figures)
+        progress = None if args.quiet else ProgressDisplay(case.name, case.run.t_end,
+                                                           case.scene.time_scale)
+        result = start_run(case, directory.path, progress)
+        case_figures, animation = case.output.figures, case.output.animation
+
+    summary = result.summary
+    if result.status == "ok":
+        _say(f"{summary['case']}: done, t = {summary['t']:.6g} s, {summary['steps']:,} steps "
+             f"in {summary['wall_s']:.1f} s; output in {directory.path}")
+    elif result.failure is not None:
+        _say(f"{summary['case']}: FAILED: {result.failure}. The last good state "
+             f"(t = {summary['t']:.6g} s) is the final snapshot in {directory.snapshots}")
+    else:
+        _say(f"{summary['case']}: interrupted at t = {summary['t']:.6g} s; continue with "
+             f"`pysph-f run --restart {directory.path}`")
+        return EXIT_INTERRUPTED
+    if case_figures and not args.no_plot:
+        figures = make_figures(directory, with_animation=animation)
+        _say(f"{len(figures)} figures in {directory.figures}")
+    return EXIT_OK if result.ok else EXIT_FAILED
+
+
+def _run_directory(path: Path) -> RunDirectory:
+    directory = RunDirectory(path)
+    if not directory.snapshots.exists():
+        raise CaseError(str(path), "holds no run (no snapshots.h5)")
+    return directory
+
+
+def _command_plot(args) -> int:
+    from .post.figures import make_figures
+
+    figures = make_figures(_run_directory(args.directory), with_animation=args.animation)
+    for path in figures:
+        print(path)
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "run":
+            return _command_run(args)
+        if args.command == "cases":
+            print(case_listing())
+        elif args.command == "plot":
+            return _command_plot(args)
+        elif args.command == "info":
+            print(run_report(_run_directory(args.directory)))
+        return EXIT_OK
+    except CaseError as error:
+        _say(f"error: {error}")
+        return EXIT_BAD_CASE
+    except KeyboardInterrupt:
+        _say("interrupted")
+        return EXIT_INTERRUPTED
