@@ -2,6 +2,8 @@
 datasets that exist, checkpoints are atomic, the resolved case re-reads to itself."""
 
 import json
+import shutil
+import subprocess
 import tomllib
 import xml.etree.ElementTree as ET
 
@@ -35,7 +37,7 @@ def probe_series(rng, n_samples=23):
 
 
 def test_h5part_round_trip(tmp_path, rng):
-    path = tmp_path / "snapshots.h5"
+    path = tmp_path / "snapshots.h5part"
     writer = SnapshotWriter(path)
     metadata = {"case_name": "test", "dx": 0.01, "case": {"scene": {"depth": 1.0}}}
     writer.create(metadata)
@@ -64,7 +66,7 @@ def test_h5part_round_trip(tmp_path, rng):
 
 
 def test_h5part_layout_is_what_paraview_and_visit_read(tmp_path, rng):
-    path = tmp_path / "snapshots.h5"
+    path = tmp_path / "snapshots.h5part"
     writer = SnapshotWriter(path)
     writer.create({})
     particles = random_particles(rng)
@@ -74,24 +76,31 @@ def test_h5part_layout_is_what_paraview_and_visit_read(tmp_path, rng):
         assert group.attrs["TimeValue"] == 0.5
         assert set(FIELDS) <= set(group)
         ordered = particles.by_id()
-        np.testing.assert_array_equal(group["position"][...], np.column_stack([ordered.x, ordered.y]))
-        np.testing.assert_array_equal(group["velocity"][...], np.column_stack([ordered.u, ordered.v]))
-        assert group["position"].shape == (len(particles), 2)
+        # every dataset directly in a step is a (n,) particle array (H5Part readers)
+        assert all(group[name].shape == (len(particles),) for name in group
+                   if isinstance(group[name], h5py.Dataset))
+        np.testing.assert_array_equal(group["z"][...], 0.0)
+        vectors = group["vectors"]
+        np.testing.assert_array_equal(vectors["position"][...],
+                                      np.column_stack([ordered.x, ordered.y]))
+        np.testing.assert_array_equal(vectors["velocity"][...],
+                                      np.column_stack([ordered.u, ordered.v]))
 
 
 def test_declared_fields_only_plus_geometry_and_identity(tmp_path, rng):
-    path = tmp_path / "snapshots.h5"
+    path = tmp_path / "snapshots.h5part"
     writer = SnapshotWriter(path, fields=("p",))
     writer.create({})
     writer.write_step(random_particles(rng), time=0.0, step=0)
     with h5py.File(path, "r") as file:
-        assert set(file["Step#0"]) == {"x", "y", "p", "id", "kind", "position"}
+        assert set(file["Step#0"]) == {"x", "y", "z", "p", "id", "kind", "vectors"}
+        assert set(file["Step#0/vectors"]) == {"position"}
 
 
 def test_incomplete_step_is_ignored_and_rewritten(tmp_path, rng):
     """A crash between creating a step and writing its TimeValue (written last) leaves
     a group that readers skip and the next write replaces."""
-    path = tmp_path / "snapshots.h5"
+    path = tmp_path / "snapshots.h5part"
     writer = SnapshotWriter(path)
     writer.create({})
     writer.write_step(random_particles(rng), time=0.0, step=0)
@@ -103,7 +112,7 @@ def test_incomplete_step_is_ignored_and_rewritten(tmp_path, rng):
 
 
 def test_xdmf_parses_and_names_only_existing_datasets(tmp_path, rng):
-    path = tmp_path / "snapshots.h5"
+    path = tmp_path / "snapshots.h5part"
     writer = SnapshotWriter(path)
     writer.create({})
     for index in range(3):
@@ -184,3 +193,42 @@ def test_resolved_case_toml_reads_back_identically():
     resolved = load_case("hydrostatic").resolved()
     assert tomllib.loads(toml_text(resolved, "header\nlines")) == resolved
     assert json.loads(json.dumps(resolved)) == resolved
+
+
+PARAVIEW_CHECK = """
+import sys
+from paraview.simple import OpenDataFile, servermanager
+for path in sys.argv[1:]:
+    reader = OpenDataFile(path)
+    times = list(reader.TimestepValues)
+    reader.UpdatePipeline(times[-1])
+    data = servermanager.Fetch(reader)
+    if data.IsA("vtkMultiBlockDataSet"):
+        data = data.GetBlock(0)
+    arrays = data.GetPointData()
+    names = sorted(arrays.GetArrayName(i) for i in range(arrays.GetNumberOfArrays()))
+    print(reader.GetXMLName(), len(times), times[-1], data.GetNumberOfPoints(),
+          data.GetBounds()[5], ",".join(names))
+"""
+
+
+@pytest.mark.skipif(shutil.which("pvpython") is None, reason="ParaView (pvpython) not installed")
+def test_paraview_opens_both_files(tmp_path, rng):
+    """The real client: ParaView's default readers for .xdmf (XDMF3) and .h5part (H5Part)
+    see every step, every particle and the fields, in the z = 0 plane."""
+    h5 = tmp_path / "snapshots.h5part"
+    writer = SnapshotWriter(h5)
+    writer.create({})
+    for index in range(3):
+        writer.write_step(random_particles(rng), time=0.5 * index, step=index)
+    write_xdmf(h5, tmp_path / "snapshots.xdmf")
+    script = tmp_path / "check.py"
+    script.write_text(PARAVIEW_CHECK)
+    result = subprocess.run(["pvpython", "--force-offscreen-rendering", str(script),
+                             str(tmp_path / "snapshots.xdmf"), str(h5)],
+                            capture_output=True, text=True, timeout=120)
+    lines = [line.split() for line in result.stdout.splitlines()]
+    assert [line[0] for line in lines] == ["Xdmf3ReaderS", "H5PartReader"], result.stderr[-2000:]
+    for reader, steps, last_time, points, z_max, names in lines:
+        assert (int(steps), float(last_time), int(points), float(z_max)) == (3, 1.0, 57, 0.0)
+        assert {"p", "rho", "u", "v", "m", "id", "kind"} <= set(names.split(","))

@@ -1,6 +1,6 @@
 """Particle snapshots in the H5Part layout, which ParaView and VisIt read.
 
-Layout of a snapshot file::
+Layout of a snapshot file (``.h5part``, the extension ParaView and VisIt recognise)::
 
     /                       attributes: the run's metadata (resolved case, scheme,
                             package version, git revision, dx, h, c0, ...)
@@ -10,13 +10,19 @@ Layout of a snapshot file::
         @step               solver step count
         x y u v rho p m     float64 (n,), the declared fields, ordered by particle id
         id kind             int32 (n,); kind 0 fluid, 1 fixed wall, 2 moving body
-        position            float64 (n, 2), x and y side by side, for ParaView's XDMF3
+        z                   zeros (compressed): H5Part readers build 3-D points
+        vectors/position    float64 (n, 2), x and y side by side, for ParaView's XDMF3
                             reader, which cannot join separate x and y datasets
-        velocity            float64 (n, 2), u and v side by side (when both are declared)
+        vectors/velocity    float64 (n, 2), u and v side by side (when both are declared)
     /probes
         time                float64 (n_samples,) [s]
         <probe name>        float64 (n_samples,), @unit and the probe's definition
         @names              JSON list of the probe names in their order
+
+The (n, 2) datasets sit in a subgroup because H5Part readers take every dataset of a
+step for a particle array of shape (n,) and fail on others. Checked with ParaView
+5.11: its H5Part reader opens the .h5part file and its default XDMF3 reader the
+.xdmf file (xdmf.py), both with every step and field.
 
 The file is opened, appended to and closed for every output, so a run killed at any
 moment between outputs leaves a complete, readable file. File locking is off on
@@ -40,6 +46,7 @@ FIELDS = ("x", "y", "u", "v", "rho", "p", "m", "id", "kind")
 #: always written: geometry and identity, without which no reader can use a step
 REQUIRED_FIELDS = ("x", "y", "id", "kind")
 STEP_PREFIX = "Step#"
+VECTOR_GROUP = "vectors"
 PROBE_GROUP = "probes"
 PROBE_KIND_NAMES = {PRESSURE: "pressure", ELEVATION: "elevation", MAX_X: "front",
                     MAX_Y: "column_height", KINETIC: "kinetic_energy",
@@ -143,9 +150,11 @@ class SnapshotWriter:
             group = file.create_group(name)
             for field_name in self.fields:
                 group.create_dataset(field_name, data=getattr(ordered, field_name))
-            group.create_dataset("position", data=np.column_stack([ordered.x, ordered.y]))
+            group.create_dataset("z", data=np.zeros(len(ordered)), compression="gzip")
+            vectors = group.create_group(VECTOR_GROUP)
+            vectors.create_dataset("position", data=np.column_stack([ordered.x, ordered.y]))
             if "u" in self.fields and "v" in self.fields:
-                group.create_dataset("velocity", data=np.column_stack([ordered.u, ordered.v]))
+                vectors.create_dataset("velocity", data=np.column_stack([ordered.u, ordered.v]))
             group.attrs["step"] = int(step)
             for key, value in (attributes or {}).items():
                 group.attrs[key] = _attribute_value(value)
@@ -234,19 +243,19 @@ def read_step(path: Path, index: int) -> Snapshot:
 
 
 def step_structure(path: Path) -> list[dict]:
-    """For each complete step: its name, time, particle count and datasets with their
-    shapes and dtypes (what an XDMF description needs)."""
+    """For each complete step: its name, time, particle count and its datasets (paths
+    within the step, such as ``p`` or ``vectors/position``) with shapes and dtypes:
+    what an XDMF description needs."""
     with _open(path, "r") as file:
         structure = []
         for number in _complete_steps(file):
             group = file[f"{STEP_PREFIX}{number}"]
-            structure.append({
-                "name": group.name.lstrip("/"),
-                "time": float(group.attrs["TimeValue"]),
-                "n": group["position"].shape[0],
-                "datasets": {name: (dataset.shape, dataset.dtype)
-                             for name, dataset in group.items()},
-            })
+            datasets = {}
+            group.visititems(lambda name, item: datasets.update(
+                {name: (item.shape, item.dtype)}) if isinstance(item, h5py.Dataset) else None)
+            structure.append({"name": group.name.lstrip("/"),
+                              "time": float(group.attrs["TimeValue"]),
+                              "n": group["x"].shape[0], "datasets": datasets})
         return structure
 
 

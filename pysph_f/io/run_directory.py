@@ -1,7 +1,7 @@
 """The files of one run, and reading them back (for post-processing, info, restart).
 
     case.toml        the resolved case: every parameter, defaults included
-    snapshots.h5     H5Part snapshots every [output] interval, and the probe series
+    snapshots.h5part H5Part snapshots every [output] interval, and the probe series
     snapshots.xdmf   XDMF index of the snapshots, for ParaView
     probes.csv       the probe series as a table
     checkpoint.h5    the state at the last checkpoint: where a restart continues
@@ -26,7 +26,7 @@ class RunDirectory:
         self.path = Path(path)
 
     case_file = property(lambda self: self.path / "case.toml")
-    snapshots = property(lambda self: self.path / "snapshots.h5")
+    snapshots = property(lambda self: self.path / "snapshots.h5part")
     xdmf = property(lambda self: self.path / "snapshots.xdmf")
     probe_csv = property(lambda self: self.path / "probes.csv")
     checkpoint = property(lambda self: self.path / "checkpoint.h5")

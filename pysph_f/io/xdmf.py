@@ -2,7 +2,7 @@
 
 Written in the one form that ParaView's default XDMF3 reader was seen to open for
 particles (TOOLCHAIN.md): Polyvertex topology, ``GeometryType="XY"`` from the (n, 2)
-``position`` dataset, scalars from (n,) datasets, vectors from (n, 2) datasets, and
+``vectors/position`` dataset, scalars from (n,) datasets, vectors from (n, 2) datasets, and
 the steps as a temporal collection. It is generated from the HDF5 file itself, so it
 names only datasets that exist.
 """
@@ -15,7 +15,9 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from .atomic import write_text_atomically
-from .h5part import step_structure
+from .h5part import VECTOR_GROUP, step_structure
+
+POSITION = f"{VECTOR_GROUP}/position"
 
 
 def _data_item(file_name: str, group: str, dataset: str, shape: tuple, dtype: np.dtype) -> str:
@@ -41,14 +43,15 @@ def xdmf_text(h5_path: Path) -> str:
                   f'        <Topology TopologyType="Polyvertex" NumberOfElements="{n}" '
                   f'NodesPerElement="1"/>',
                   '        <Geometry GeometryType="XY">',
-                  '          ' + _data_item(h5_path.name, group, "position",
-                                            *datasets["position"]),
+                  '          ' + _data_item(h5_path.name, group, POSITION,
+                                            *datasets[POSITION]),
                   '        </Geometry>']
         for name, (shape, dtype) in datasets.items():
-            if name in ("position", "x", "y") or shape[0] != n:
+            if name in (POSITION, "x", "y", "z") or shape[0] != n:
                 continue
             kind = "Vector" if len(shape) == 2 else "Scalar"
-            lines += [f'        <Attribute Name={quoteattr(name)} AttributeType="{kind}" '
+            lines += [f'        <Attribute Name={quoteattr(name.split("/")[-1])} '
+                      f'AttributeType="{kind}" '
                       f'Center="Node">',
                       '          ' + _data_item(h5_path.name, group, name, shape, dtype),
                       '        </Attribute>']
