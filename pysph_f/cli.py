@@ -15,6 +15,7 @@ is written and summary.json names the cause); 130 interrupted (restart it with
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -75,7 +76,7 @@ def _say(message: str) -> None:
 
 
 def _command_run(args) -> int:
-    # the run machinery imports h5py and matplotlib: only when running
+    # matplotlib (through post) is loaded only by the commands that plot
     from .post.figures import make_figures
     from .run import restart_run, start_run
 
@@ -83,16 +84,16 @@ def _command_run(args) -> int:
         if args.threads < 1:
             raise CaseError("--threads", f"must be >= 1, got {args.threads}")
         set_threads(args.threads)
+
+    def progress_for(case):
+        return None if args.quiet else ProgressDisplay(case.name, case.run.t_end,
+                                                       case.scene.time_scale)
+
     if args.restart is not None:
         if args.case is not None or args.out is not None:
             raise CaseError("--restart", "takes the run folder only: give no CASE nor --out")
         directory = RunDirectory(args.restart)
-
-        def progress_for(case):
-            return None if args.quiet else ProgressDisplay(case.name, case.run.t_end,
-                                                           case.scene.time_scale)
         result = restart_run(directory.path, args.overrides, progress_factory=progress_for)
-        case_figures, animation = result.case.output.figures, result.case.output.animation
     else:
         if args.case is None:
             raise CaseError("run", "needs a CASE (see `pysph-f cases`) or --restart DIR")
@@ -105,10 +106,7 @@ def _command_run(args) -> int:
                                                  f"--restart {directory.path}, or pass --overwrite")
         if args.overwrite and directory.figures.is_dir():
             shutil.rmtree(directory.figures)
-        progress = None if args.quiet else ProgressDisplay(case.name, case.run.t_end,
-                                                           case.scene.time_scale)
-        result = start_run(case, directory.path, progress)
-        case_figures, animation = case.output.figures, case.output.animation
+        result = start_run(case, directory.path, progress_for(case))
 
     summary = result.summary
     if result.status == "ok":
@@ -118,11 +116,12 @@ def _command_run(args) -> int:
         _say(f"{summary['case']}: FAILED: {result.failure}. The last good state "
              f"(t = {summary['t']:.6g} s) is the final snapshot in {directory.snapshots}")
     else:
-        _say(f"{summary['case']}: interrupted at t = {summary['t']:.6g} s; continue with "
+        _say(f"{summary['case']}: interrupted; continue from the last checkpoint with "
              f"`pysph-f run --restart {directory.path}`")
         return EXIT_INTERRUPTED
-    if case_figures and not args.no_plot:
-        figures = make_figures(directory, with_animation=animation)
+    output = result.case.output
+    if output.figures and not args.no_plot:
+        figures = make_figures(directory, with_animation=output.animation)
         _say(f"{len(figures)} figures in {directory.figures}")
     return EXIT_OK if result.ok else EXIT_FAILED
 
@@ -130,7 +129,7 @@ def _command_run(args) -> int:
 def _run_directory(path: Path) -> RunDirectory:
     directory = RunDirectory(path)
     if not directory.snapshots.exists():
-        raise CaseError(str(path), "holds no run (no snapshots.h5)")
+        raise CaseError(str(path), "holds no run (no snapshots.h5part)")
     return directory
 
 
@@ -161,3 +160,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         _say("interrupted")
         return EXIT_INTERRUPTED
+    except BrokenPipeError:  # output piped into `head`: stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK

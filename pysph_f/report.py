@@ -48,7 +48,8 @@ def run_report(directory: RunDirectory) -> str:
     times = directory.times() if directory.snapshots.exists() else []
     status = summary["status"]
     if status == "running":
-        status = "running, or stopped without a summary (killed): restart with --restart"
+        status = (f"running, or killed before it could finish (continue it with "
+                  f"`pysph-f run --restart {directory.path}`)")
     dt = ("dt {dt_min:.3g} / {dt_mean:.3g} / {dt_max:.3g} s (min / mean / max)"
           .format(**summary) if summary["dt_min"] is not None else "no steps")
     lines = [

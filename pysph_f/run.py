@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from . import _core
-from .cases import Case, apply_overrides, case_from_document
+from .cases import Case, apply_overrides, case_from_document, parse_override
 from .errors import CaseError, SimulationError
 from .io.atomic import write_text_atomically
 from .io.checkpoint import Checkpoint, read_checkpoint, write_checkpoint
@@ -208,10 +208,11 @@ def start_run(case: Case, out_dir, progress: ProgressDisplay | None = None) -> R
 
 def _check_restart_overrides(overrides: list[str]) -> None:
     for text in overrides:
-        target = text.partition("=")[0].strip()
-        if target not in RESTART_KEYS and target.split(".")[0] not in RESTART_SECTIONS:
-            raise CaseError(target, "cannot change on restart (the continued run must be the "
-                                    "same simulation); allowed: run.t_end, output.*")
+        section, key, _ = parse_override(text)
+        if f"{section}.{key}" not in RESTART_KEYS and section not in RESTART_SECTIONS:
+            raise CaseError(f"{section}.{key}", "cannot change on restart (the continued run "
+                                                "must be the same simulation); allowed: "
+                                                "run.t_end, output.*")
 
 
 def restart_run(out_dir, overrides: list[str] = (),

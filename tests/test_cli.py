@@ -119,7 +119,7 @@ def finished_run(tmp_path_factory):
 
 def test_run_writes_the_declared_output(finished_run):
     folder, run, result = finished_run
-    for name in ("case.toml", "snapshots.h5", "snapshots.xdmf", "probes.csv", "checkpoint.h5",
+    for name in ("case.toml", "snapshots.h5part", "snapshots.xdmf", "probes.csv", "checkpoint.h5",
                  "summary.json"):
         assert (run / name).is_file(), name
     summary = json.loads((run / "summary.json").read_text())
@@ -130,7 +130,7 @@ def test_run_writes_the_declared_output(finished_run):
     assert summary["particle_steps_per_s"] > 0 and summary["wall_s"] > 0
     assert set(summary["probes"]) == {"p_bed_centre", "eta_centre", "kinetic_energy",
                                       "potential_energy", "elastic_energy"}
-    with h5py.File(run / "snapshots.h5", "r") as file:
+    with h5py.File(run / "snapshots.h5part", "r") as file:
         steps = sorted((name for name in file if name.startswith("Step#")),
                        key=lambda name: int(name[5:]))
         times = [file[name].attrs["TimeValue"] for name in steps]
@@ -202,7 +202,7 @@ def test_failed_run_keeps_the_last_good_state_and_names_the_cause(tmp_path):
     summary = json.loads((tmp_path / "blown" / "summary.json").read_text())
     assert summary["status"] != "ok"
     assert summary["status"] in summary["failure"]["message"]
-    with h5py.File(tmp_path / "blown" / "snapshots.h5", "r") as file:
+    with h5py.File(tmp_path / "blown" / "snapshots.h5part", "r") as file:
         last = max((name for name in file if name.startswith("Step#")),
                    key=lambda name: int(name[5:]))
         assert file[last].attrs["TimeValue"] == pytest.approx(summary["failure"]["time"])

@@ -85,11 +85,13 @@ def test_killed_run_leaves_every_completed_snapshot_readable(uninterrupted, tmp_
         complete = [name for name in steps if "TimeValue" in file[name].attrs]
         assert len(complete) >= 4
         for name in complete:
-            assert {"x", "y", "u", "v", "rho", "p", "m", "id", "kind", "position"} <= set(file[name])
+            assert {"x", "y", "u", "v", "rho", "p", "m", "id", "kind", "vectors"} <= set(file[name])
             assert file[name]["x"].shape == file[name]["id"].shape
         times = sorted(file[name].attrs["TimeValue"] for name in complete)
         np.testing.assert_allclose(times, INTERVAL * np.arange(len(times)), atol=1e-12)
 
     assert read_checkpoint(run.checkpoint).clock["t"] < 2 * T
+    info = pysph_f("info", run.path, cwd=tmp_path, check_rc=0)
+    assert "running, or killed before it could finish" in info.stdout
     pysph_f("run", "--restart", run.path, "--quiet", "--no-plot", cwd=tmp_path, check_rc=0)
     assert_same_state(uninterrupted, run)
