@@ -85,9 +85,8 @@ def _plain(value):
 
 def scene_classes() -> dict[str, type[Scene]]:
     """The built-in scenes by name (a case's ``case.scene``): every concrete Scene
-    defined in pysph_f.scenes, so a new scene needs only its module and case files."""
-    from . import scenes  # noqa: F401  (importing the package defines the scenes)
-
+    defined in pysph_f.scenes (which this module imported, with Scene), so a new scene
+    needs only its module, imported by the package, and its case files."""
     found: dict[str, type[Scene]] = {}
     pending = [Scene]
     while pending:

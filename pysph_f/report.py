@@ -50,8 +50,10 @@ def run_report(directory: RunDirectory) -> str:
     if status == "running":
         status = (f"running, or killed before it could finish (continue it with "
                   f"`pysph-f run --restart {directory.path}`)")
-    dt = ("dt {dt_min:.3g} / {dt_mean:.3g} / {dt_max:.3g} s (min / mean / max)"
-          .format(**summary) if summary["dt_min"] is not None else "no steps")
+    # the step loop shortens its last step to land on each output time
+    dt = ("dt {dt_min:.3g} / {dt_mean:.3g} / {dt_max:.3g} s (min / mean / max; the min "
+          "counts steps shortened to land on output times)".format(**summary)
+          if summary["dt_min"] is not None else "no steps")
     lines = [
         f"run {directory.path}: case {summary['case']} (scene {summary['scene']})",
         f"  status     {status}",

@@ -65,7 +65,8 @@ def flow_final(run: RunView, folder: Path) -> Path:
 
     speed = np.hypot(snapshot["u"], snapshot["v"])
     collection = figure.particles(ax_speed, snapshot, speed, dx, cmap="magma")
-    figure.particles(ax_speed, snapshot, None, dx, mask=surface, color="tab:cyan")
+    figure.points(ax_speed, snapshot["x"][surface], snapshot["y"][surface], dx,
+                  color="tab:cyan")
     figure.figure.colorbar(collection, ax=ax_speed, label="|u| [m/s]", shrink=0.8)
     ax_speed.set_title(f"speed; free surface (Marrone et al. 2010): "
                        f"{int(surface.sum())} particles, cyan", fontsize=9)
@@ -81,7 +82,7 @@ def flow_final(run: RunView, folder: Path) -> Path:
     fluid = snapshot.fluid
     grid = Grid.covering(snapshot["x"][fluid], snapshot["y"][fluid], 0.5 * dx, pad=0.5 * dx)
     pressure = interpolate(snapshot, snapshot["p"], grid, kernel, dx, method="mls") / 1e3
-    figure.particles(ax_pressure, snapshot, None, dx, mask=np.zeros(len(snapshot), bool))
+    figure.solids(ax_pressure, snapshot, dx)
     filled = ax_pressure.contourf(grid.x, grid.y, pressure, levels=16, cmap="viridis")
     ax_pressure.contour(grid.x, grid.y, pressure, levels=filled.levels, colors="k",
                         linewidths=0.4)

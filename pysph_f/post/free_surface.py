@@ -58,7 +58,7 @@ def detect_free_surface(snapshot: Snapshot, kernel: KernelSpec, dx: float) -> Fr
         & np.isfinite(normal).all(axis=1)
     p = kp.pairs
     considered = candidate[p.i] & (p.i != p.j)
-    i, j = p.i[considered], p.j[considered]
+    i = p.i[considered]
     h = kernel.h
     nx, ny = normal[i, 0], normal[i, 1]
     # x_j - T with T = x_i + h n_i; (dx, dy) of a pair is x_i - x_j

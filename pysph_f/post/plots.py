@@ -29,32 +29,34 @@ class ParticleFigure:
     def subplots(self, rows: int, columns: int, **options):
         return self.figure.subplots(rows, columns, squeeze=False, **options)
 
-    def particles(self, ax, snapshot: Snapshot, values: np.ndarray | None, dx: float,
-                  mask: np.ndarray | None = None, **scatter_options):
-        """Walls and bodies in grey; the fluid (or ``mask``) coloured by ``values``.
+    def particles(self, ax, snapshot: Snapshot, values: np.ndarray, dx: float,
+                  **scatter_options):
+        """Walls and bodies in grey, the fluid coloured by ``values`` (one per particle).
         Returns the fluid's collection (for a colour bar)."""
+        self.solids(ax, snapshot, dx)
+        fluid = snapshot.fluid
+        return self.points(ax, snapshot["x"][fluid], snapshot["y"][fluid], dx,
+                           c=values[fluid], **scatter_options)
+
+    def solids(self, ax, snapshot: Snapshot, dx: float) -> None:
+        """Wall particles light grey, body particles dark grey."""
         kind = snapshot["kind"]
-        for marker_kind, colour in ((WALL, WALL_COLOUR), (BODY, BODY_COLOUR)):
-            solid = kind == marker_kind
+        for solid_kind, colour in ((WALL, WALL_COLOUR), (BODY, BODY_COLOUR)):
+            solid = kind == solid_kind
             if solid.any():
-                self._scatter(ax, snapshot["x"][solid], snapshot["y"][solid], dx,
-                              color=colour, linewidths=0)
-        selected = snapshot.fluid if mask is None else mask
-        colour = {"c": values[selected]} if values is not None else {}
-        collection = self._scatter(ax, snapshot["x"][selected], snapshot["y"][selected], dx,
-                                   linewidths=0, **colour, **scatter_options)
+                self.points(ax, snapshot["x"][solid], snapshot["y"][solid], dx, color=colour)
         ax.set_aspect("equal")
+
+    def points(self, ax, x: np.ndarray, y: np.ndarray, dx: float, **scatter_options):
+        """Markers of diameter dx at (x, y)."""
+        collection = ax.scatter(x, y, s=1.0, linewidths=0, **scatter_options)
+        self._scatters.append((ax, collection, dx))
         return collection
 
     def clear(self, ax) -> None:
         """Empty ``ax`` for the next frame of an animation."""
         ax.clear()
         self._scatters = [entry for entry in self._scatters if entry[0] is not ax]
-
-    def _scatter(self, ax, x, y, dx, **options):
-        collection = ax.scatter(x, y, s=1.0, **options)
-        self._scatters.append((ax, collection, dx))
-        return collection
 
     def fit_markers(self) -> None:
         """Lay the figure out, then size each marker to one particle spacing."""
@@ -71,7 +73,7 @@ class ParticleFigure:
 
 
 def particle_limits(ax, snapshot: Snapshot, dx: float) -> None:
-    """Frame all particles with half a spacing to spare."""
+    """Frame all particles with one spacing to spare."""
     pad = dx
     ax.set_xlim(snapshot["x"].min() - pad, snapshot["x"].max() + pad)
     ax.set_ylim(snapshot["y"].min() - pad, snapshot["y"].max() + pad)
