@@ -37,7 +37,7 @@ from .io.h5part import SnapshotWriter, step_count
 from .io.probe_csv import write_probe_csv
 from .io.run_directory import RunDirectory
 from .io.toml_writer import toml_text
-from .io.xdmf import write_xdmf
+from .io.xdmf import XdmfIndex
 from .particles import BODY, FLUID, WALL, ParticleSet
 from .progress import ProgressDisplay
 from .provenance import provenance
@@ -121,6 +121,7 @@ class _Run:
         self.wall_before = wall_before
         self.progress = progress
         self.writer = SnapshotWriter(directory.snapshots, case.output.fields)
+        self.xdmf = XdmfIndex(directory.snapshots, directory.xdmf)
         self.started = time.perf_counter()
 
     @property
@@ -133,7 +134,7 @@ class _Run:
         self.n_snapshots += 1
         self.writer.write_probes(solver.series)
         write_probe_csv(self.directory.probe_csv, solver.series)
-        write_xdmf(self.directory.snapshots, self.directory.xdmf)
+        self.xdmf.update()
 
     def checkpoint(self) -> None:
         solver = self.solver

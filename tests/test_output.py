@@ -17,6 +17,7 @@ from pysph_f.io import (Checkpoint, SnapshotWriter, read_checkpoint, read_metada
 from pysph_f.io.h5part import FIELDS
 from pysph_f.io.probe_csv import read_probe_csv, write_probe_csv
 from pysph_f.io.toml_writer import toml_text
+from pysph_f.io.xdmf import XdmfIndex, xdmf_text
 
 
 def random_particles(rng, n=57):
@@ -141,6 +142,20 @@ def test_xdmf_parses_and_names_only_existing_datasets(tmp_path, rng):
             checked += 1
     # per step: position, velocity and every field but x and y (inside position)
     assert checked == 3 * (2 + len(FIELDS) - 2)
+
+
+def test_incremental_xdmf_index_equals_a_full_rewrite(tmp_path, rng):
+    path, xdmf = tmp_path / "snapshots.h5part", tmp_path / "snapshots.xdmf"
+    writer = SnapshotWriter(path)
+    writer.create({})
+    index = XdmfIndex(path, xdmf)
+    for step in range(3):
+        writer.write_step(random_particles(rng), time=float(step), step=step)
+        index.update()
+        assert xdmf.read_text() == xdmf_text(path)
+    writer.truncate(1)  # a restart drops the outputs after its checkpoint
+    index.update()
+    assert xdmf.read_text() == xdmf_text(path) and xdmf.read_text().count("<Time ") == 1
 
 
 def test_checkpoint_round_trip_keeps_core_order(tmp_path, rng):

@@ -242,14 +242,19 @@ def read_step(path: Path, index: int) -> Snapshot:
                         attributes=attributes)
 
 
-def step_structure(path: Path) -> list[dict]:
+def step_structure(path: Path, known: dict[str, dict] | None = None) -> list[dict]:
     """For each complete step: its name, time, particle count and its datasets (paths
     within the step, such as ``p`` or ``vectors/position``) with shapes and dtypes:
-    what an XDMF description needs."""
+    what an XDMF description needs. Steps in ``known`` (by name) are not read again."""
+    known = known or {}
     with _open(path, "r") as file:
         structure = []
         for number in _complete_steps(file):
-            group = file[f"{STEP_PREFIX}{number}"]
+            name = f"{STEP_PREFIX}{number}"
+            if name in known:
+                structure.append(known[name])
+                continue
+            group = file[name]
             datasets = {}
             group.visititems(lambda name, item: datasets.update(
                 {name: (item.shape, item.dtype)}) if isinstance(item, h5py.Dataset) else None)

@@ -28,15 +28,15 @@ def _data_item(file_name: str, group: str, dataset: str, shape: tuple, dtype: np
             f'</DataItem>')
 
 
-def xdmf_text(h5_path: Path) -> str:
+def xdmf_text(h5_path: Path, structure: list[dict] | None = None) -> str:
     """The XDMF document for every complete step of ``h5_path`` (referenced by its file
-    name, so the two files move together)."""
+    name, so the two files move together); ``structure`` as from step_structure."""
     h5_path = Path(h5_path)
     lines = ['<?xml version="1.0" ?>',
              '<Xdmf xmlns:xi="http://www.w3.org/2001/XInclude" Version="3.0">',
              '  <Domain>',
              '    <Grid Name="particles" GridType="Collection" CollectionType="Temporal">']
-    for step in step_structure(h5_path):
+    for step in structure if structure is not None else step_structure(h5_path):
         group, n, datasets = step["name"], step["n"], step["datasets"]
         lines += [f'      <Grid Name={quoteattr(group)} GridType="Uniform">',
                   f'        <Time Value="{step["time"]!r}"/>',
@@ -63,3 +63,18 @@ def xdmf_text(h5_path: Path) -> str:
 def write_xdmf(h5_path: Path, xdmf_path: Path) -> None:
     """(Re)write the XDMF file beside the snapshots, replacing it atomically."""
     write_text_atomically(xdmf_path, xdmf_text(h5_path))
+
+
+class XdmfIndex:
+    """Keeps the XDMF file of a growing snapshot file up to date, reading only the
+    steps added since the last update (steps never change once complete)."""
+
+    def __init__(self, h5_path: Path, xdmf_path: Path):
+        self.h5_path = Path(h5_path)
+        self.xdmf_path = Path(xdmf_path)
+        self._known: dict[str, dict] = {}
+
+    def update(self) -> None:
+        structure = step_structure(self.h5_path, self._known)
+        self._known = {step["name"]: step for step in structure}
+        write_text_atomically(self.xdmf_path, xdmf_text(self.h5_path, structure))
