@@ -11,15 +11,32 @@ if get_option('native_arch')
   add_project_arguments('-march=native', language: 'fortran')
 endif
 
-core_sources = files(
+# Meson does not track cpp #include for gfortran (its depfiles are disabled there),
+# so the two files that include templates are compiled from copies that depend on
+# the templates: editing a template rebuilds them.
+core_templates = files(
+  'fortran/core/sph_kernel_functions.inc',
+  'fortran/core/sph_rates_kernel_passes.inc',
+  'fortran/core/sph_rates_loop.inc',
+  'fortran/core/sph_rates_undefine.inc',
+)
+templated_sources = []
+foreach name : ['sph_kernels.F90', 'sph_rates.F90']
+  templated_sources += custom_target(name,
+    input: 'fortran/core' / name,
+    output: name,
+    command: [py, '-c', 'import shutil, sys; shutil.copyfile(sys.argv[1], sys.argv[2])',
+              '@INPUT@', '@OUTPUT@'],
+    depend_files: core_templates)
+endforeach
+
+core_sources = templated_sources + files(
   'fortran/core/sph_kinds.f90',
-  'fortran/core/sph_kernels.F90',
   'fortran/core/sph_eos.f90',
   'fortran/core/sph_scheme.f90',
   'fortran/core/sph_particles.f90',
   'fortran/core/sph_cell_list.f90',
   'fortran/core/sph_motion.f90',
-  'fortran/core/sph_rates.F90',
   'fortran/core/sph_density_filter.f90',
   'fortran/core/sph_probes.f90',
   'fortran/core/sph_integrator.f90',

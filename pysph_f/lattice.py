@@ -22,13 +22,21 @@ def block(x0: float, y0: float, width: float, height: float, dx: float) -> tuple
 
 
 def box_walls(x_lo: float, y_lo: float, x_hi: float, y_hi: float, dx: float,
-              n_layers: int, top: bool = False) -> tuple[np.ndarray, np.ndarray]:
+              n_layers: int, top: bool = False) -> tuple[np.ndarray, ...]:
     """Dummy-particle layers outside the box [x_lo, x_hi] x [y_lo, y_hi]: bed and both
-    side walls (and the lid when ``top``), corners filled, on the fluid's lattice."""
+    side walls (and the lid when ``top``), corners filled, on the fluid's lattice.
+
+    Returns x, y and the unit normal (normal_x, normal_y) of each particle: from the
+    particle towards the nearest point of the box, i.e. into the fluid (diagonal in
+    the corners)."""
     pad = n_layers * dx
     x, y = block(x_lo - pad, y_lo - pad, (x_hi - x_lo) + 2 * pad,
                  (y_hi - y_lo) + (2 * pad if top else pad), dx)
     inside = (x > x_lo) & (x < x_hi) & (y > y_lo)
     if top:
         inside &= y < y_hi
-    return x[~inside], y[~inside]
+    x, y = x[~inside], y[~inside]
+    to_box_x = np.clip(x, x_lo, x_hi) - x
+    to_box_y = np.clip(y, y_lo, y_hi if top else np.inf) - y
+    length = np.hypot(to_box_x, to_box_y)
+    return x, y, to_box_x / length, to_box_y / length

@@ -12,7 +12,7 @@ BODY = 2  # dummy particles of a moving or deforming body
 
 KIND_NAMES = {FLUID: "fluid", WALL: "wall", BODY: "body"}
 
-REAL_FIELDS = ("x", "y", "u", "v", "rho", "p", "m", "x_ref", "y_ref")
+REAL_FIELDS = ("x", "y", "u", "v", "rho", "p", "m", "x_ref", "y_ref", "normal_x", "normal_y")
 INT_FIELDS = ("kind", "id")
 
 
@@ -22,7 +22,9 @@ class ParticleSet:
 
     The core keeps particles in cell order for locality, so the order of the arrays
     changes during a run; ``id`` travels with each particle. Use :meth:`by_id` for a
-    stable order. ``x_ref, y_ref`` are body-frame positions of body particles.
+    stable order. ``x_ref, y_ref`` are body-frame positions of body particles, and
+    ``normal_x, normal_y`` the unit normal of wall and body particles, pointing into
+    the fluid (body frame for bodies; zero for fluid).
     """
 
     x: np.ndarray
@@ -36,6 +38,8 @@ class ParticleSet:
     id: np.ndarray = field(default=None)
     x_ref: np.ndarray = field(default=None)
     y_ref: np.ndarray = field(default=None)
+    normal_x: np.ndarray = field(default=None)
+    normal_y: np.ndarray = field(default=None)
 
     def __post_init__(self):
         n = len(self.x)
@@ -45,6 +49,10 @@ class ParticleSet:
             self.x_ref = np.array(self.x, dtype=float)
         if self.y_ref is None:
             self.y_ref = np.array(self.y, dtype=float)
+        if self.normal_x is None:
+            self.normal_x = np.zeros(n)
+        if self.normal_y is None:
+            self.normal_y = np.zeros(n)
         for name in REAL_FIELDS:
             setattr(self, name, np.ascontiguousarray(getattr(self, name), dtype=np.float64))
         for name in INT_FIELDS:

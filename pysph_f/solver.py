@@ -149,7 +149,8 @@ class Solver:
 
         started = _time.perf_counter()
         (n_steps, dt_min, dt_max, dt_sum, n_samples, status, failed_id) = _core.advance(
-            ps.x, ps.y, ps.u, ps.v, ps.rho, ps.p, ps.m, ps.x_ref, ps.y_ref, ps.kind, ps.id,
+            ps.x, ps.y, ps.u, ps.v, ps.rho, ps.p, ps.m, ps.x_ref, ps.y_ref,
+            ps.normal_x, ps.normal_y, ps.kind, ps.id,
             kernel=KERNELS[scheme.kernel], h=self.h, c0=self.c0, rho0=scheme.rho0,
             gamma=scheme.gamma, gravity_x=self.gravity[0], gravity_y=self.gravity[1],
             alpha=scheme.alpha, diffusion=DIFFUSION_FORMS[scheme.diffusion],

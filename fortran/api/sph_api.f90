@@ -2,7 +2,7 @@
 ! Each one copies its arguments into the core's derived types, calls the core, and
 ! copies results back. Particles come back in cell order, with `id` permuted along.
 
-subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
+subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, kind, id, &
                    kernel, h, c0, rho0, gamma, gravity_x, gravity_y, alpha, &
                    diffusion, delta, reinit, reinit_every, cfl, force_cfl, &
                    box_lo_x, box_lo_y, box_hi_x, box_hi_y, periodic_x, periodic_y, &
@@ -23,7 +23,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     implicit none
     integer(c_int), intent(in) :: n
     real(c_double), intent(inout) :: x(n), y(n), u(n), v(n), rho(n), p(n), m(n)
-    real(c_double), intent(inout) :: x_ref(n), y_ref(n)
+    real(c_double), intent(inout) :: x_ref(n), y_ref(n), normal_x(n), normal_y(n)
     integer(c_int), intent(inout) :: kind(n), id(n)
     integer(c_int), intent(in) :: kernel, diffusion, reinit, reinit_every
     real(c_double), intent(in) :: h, c0, rho0, gamma, gravity_x, gravity_y, alpha, delta
@@ -119,6 +119,11 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     state%m = m
     state%x_ref = x_ref
     state%y_ref = y_ref
+    ! normals are given in the body frame; bodies are rotated by move_bodies
+    state%normal_ref_x = normal_x
+    state%normal_ref_y = normal_y
+    state%normal_x = normal_x
+    state%normal_y = normal_y
     state%kind = kind
     state%id = id
 
@@ -142,6 +147,8 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, kind, id, &
     m = state%m
     x_ref = state%x_ref
     y_ref = state%y_ref
+    normal_x = state%normal_ref_x
+    normal_y = state%normal_ref_y
     kind = state%kind
     id = state%id
     t = clock%t
@@ -303,6 +310,10 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     state%m = m
     state%x_ref = x
     state%y_ref = y
+    state%normal_ref_x = 0
+    state%normal_ref_y = 0
+    state%normal_x = 0
+    state%normal_y = 0
     state%kind = kind
     state%id = [(k, k = 0, n - 1)]
     call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h + cell_skin(scheme), &

@@ -189,6 +189,8 @@ contains
             state%v(i) = dq(2) + dq(3) * rx
             state%ax(i) = ddq(1) - ddq(3) * ry - dq(3)**2 * rx
             state%ay(i) = ddq(2) + ddq(3) * rx - dq(3)**2 * ry
+            state%normal_x(i) = c * state%normal_ref_x(i) - s * state%normal_ref_y(i)
+            state%normal_y(i) = s * state%normal_ref_x(i) + c * state%normal_ref_y(i)
         end do
         !$omp end parallel do
     end subroutine move_bodies

@@ -16,8 +16,13 @@ module sph_particles
         integer :: n = 0
         integer :: n_fluid = 0, n_boundary = 0, n_body = 0
         real(wp), allocatable :: x(:), y(:), u(:), v(:), rho(:), p(:), m(:)
-        ! body particles: body-frame reference position, and their acceleration
+        ! boundary particles: body-frame reference position and unit normal (into
+        ! the fluid), world-frame normal, and acceleration
         real(wp), allocatable :: x_ref(:), y_ref(:), ax(:), ay(:)
+        real(wp), allocatable :: normal_ref_x(:), normal_ref_y(:), normal_x(:), normal_y(:)
+        ! velocity seen by the artificial viscosity: u for fluid, the free-slip mirror
+        ! of the nearby fluid's velocity for boundary particles
+        real(wp), allocatable :: u_viscous(:), v_viscous(:)
         integer, allocatable :: kind(:), id(:)
         ! derived per evaluation
         real(wp), allocatable :: volume(:), fluid_weight(:)
@@ -41,6 +46,9 @@ contains
         state%n = n
         allocate (state%x(n), state%y(n), state%u(n), state%v(n), state%rho(n), state%p(n))
         allocate (state%m(n), state%x_ref(n), state%y_ref(n), state%ax(n), state%ay(n))
+        allocate (state%normal_ref_x(n), state%normal_ref_y(n))
+        allocate (state%normal_x(n), state%normal_y(n))
+        allocate (state%u_viscous(n), state%v_viscous(n))
         allocate (state%kind(n), state%id(n), state%volume(n), state%fluid_weight(n))
         allocate (state%grad_rho_x(n), state%grad_rho_y(n))
         allocate (state%du(n), state%dv(n), state%drho(n))
@@ -71,6 +79,10 @@ contains
         call permute_real(state%m)
         call permute_real(state%x_ref)
         call permute_real(state%y_ref)
+        call permute_real(state%normal_ref_x)
+        call permute_real(state%normal_ref_y)
+        call permute_real(state%normal_x)
+        call permute_real(state%normal_y)
         call permute_real(state%ax)
         call permute_real(state%ay)
         call permute_int(state%kind)

@@ -45,6 +45,8 @@ contains
             i = state%fluid_index(k)
             state%p(i) = tait_pressure(state%rho(i), scheme%rho0, scheme%c0, scheme%gamma)
             state%volume(i) = state%m(i) / state%rho(i)
+            state%u_viscous(i) = state%u(i)
+            state%v_viscous(i) = state%v(i)
         end do
         !$omp end parallel do
     end subroutine update_fluid_pressure

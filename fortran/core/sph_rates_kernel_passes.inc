@@ -4,7 +4,10 @@
 
     !> Adami, Hu & Adams (2012): boundary pressure extrapolated from the fluid,
     !> p_w = [sum p_f W + (g - a_w) . sum rho_f (x_w - x_f) W] / sum W, and the
-    !> boundary density from the inverse equation of state.
+    !> boundary density from the inverse equation of state. For the artificial
+    !> viscosity the boundary moves with the free-slip mirror of the Shepard fluid
+    !> velocity u_f: tangential part kept, normal part (relative to the wall's own
+    !> velocity) reflected, so walls resist penetration without shear.
     subroutine BOUNDARY_NAME(state, cells, scheme)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
@@ -13,7 +16,7 @@
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
         real(wp) :: h_inv, support2, sx, sy, dx, dy, r2, w
-        real(wp) :: sum_w, sum_pw, sum_rx, sum_ry, p_w
+        real(wp) :: sum_w, sum_pw, sum_rx, sum_ry, sum_uw, sum_vw, p_w, rel_u, rel_v, normal_rel
 
         ! the kernel's normalisation cancels in the ratio
         h_inv = 1.0_wp / scheme%h
@@ -21,13 +24,16 @@
         !$omp parallel do default(none) schedule(static) &
         !$omp shared(state, cells, scheme, h_inv, support2) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
-        !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w)
+        !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w) &
+        !$omp private(sum_uw, sum_vw, rel_u, rel_v, normal_rel)
         do k = 1, state%n_boundary
             i = state%boundary_index(k)
             sum_w = 0.0_wp
             sum_pw = 0.0_wp
             sum_rx = 0.0_wp
             sum_ry = 0.0_wp
+            sum_uw = 0.0_wp
+            sum_vw = 0.0_wp
             call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
                                     shift_x, shift_y)
             do s = 1, n_segments
@@ -43,13 +49,22 @@
                     sum_pw = sum_pw + state%p(j) * w
                     sum_rx = sum_rx + state%rho(j) * dx * w
                     sum_ry = sum_ry + state%rho(j) * dy * w
+                    sum_uw = sum_uw + state%u(j) * w
+                    sum_vw = sum_vw + state%v(j) * w
                 end do
             end do
             if (sum_w > 0.0_wp) then
                 p_w = (sum_pw + (scheme%gravity(1) - state%ax(i)) * sum_rx &
                        + (scheme%gravity(2) - state%ay(i)) * sum_ry) / sum_w
+                rel_u = sum_uw / sum_w - state%u(i)
+                rel_v = sum_vw / sum_w - state%v(i)
+                normal_rel = rel_u * state%normal_x(i) + rel_v * state%normal_y(i)
+                state%u_viscous(i) = state%u(i) + rel_u - 2.0_wp * normal_rel * state%normal_x(i)
+                state%v_viscous(i) = state%v(i) + rel_v - 2.0_wp * normal_rel * state%normal_y(i)
             else
                 p_w = 0.0_wp
+                state%u_viscous(i) = state%u(i)
+                state%v_viscous(i) = state%v(i)
             end if
             state%p(i) = p_w
             state%rho(i) = tait_density(p_w, scheme%rho0, scheme%c0, scheme%gamma)

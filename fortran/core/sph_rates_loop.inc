@@ -17,7 +17,7 @@
         real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
         real(wp) :: av_coeff, diff_coeff
 #if WITH_AV
-        real(wp) :: sum_avx, sum_avy, pair_viscosity
+        real(wp) :: sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous
 #endif
 #if DIFFUSION_FORM > 0
         real(wp) :: sum_diffusion, pair_diffusion
@@ -40,7 +40,7 @@
         !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
         !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
 #if WITH_AV
-        !$omp private(sum_avx, sum_avy, pair_viscosity) &
+        !$omp private(sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous) &
 #endif
 #if DIFFUSION_FORM > 0
         !$omp private(sum_diffusion, pair_diffusion) &
@@ -63,6 +63,8 @@
 #if WITH_AV
             sum_avx = 0.0_wp
             sum_avy = 0.0_wp
+            u_i_viscous = state%u_viscous(i)
+            v_i_viscous = state%v_viscous(i)
 #endif
 #if DIFFUSION_FORM > 0
             sum_diffusion = 0.0_wp
@@ -91,8 +93,10 @@
                     sum_px = sum_px + p_ij * gx
                     sum_py = sum_py + p_ij * gy
 #if WITH_AV
-                    ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2, fluid neighbours only (free slip)
-                    pair_viscosity = -state%fluid_weight(j) * (du_ij * dx + dv_ij * dy) / r2
+                    ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2; boundary particles enter with
+                    ! their free-slip mirror velocity (see the boundary pass)
+                    pair_viscosity = -((state%u_viscous(j) - u_i_viscous) * dx &
+                                       + (state%v_viscous(j) - v_i_viscous) * dy) / r2
                     sum_avx = sum_avx + pair_viscosity * gx
                     sum_avy = sum_avy + pair_viscosity * gy
 #endif

@@ -189,6 +189,10 @@ contains
         state%m = 1000.0_wp * dx * dx
         state%x_ref = 0.0_wp
         state%y_ref = 0.0_wp
+        state%normal_ref_x = 0.0_wp
+        state%normal_ref_y = 0.0_wp
+        state%normal_x = 0.0_wp
+        state%normal_y = 0.0_wp
         state%kind = KIND_FLUID
         state%id = [(k, k = 0, n - 1)]
         scheme%h = 1.5_wp * dx

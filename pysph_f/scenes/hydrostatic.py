@@ -16,17 +16,12 @@ import numpy as np
 
 from ..errors import CaseError
 from ..lattice import block, box_walls
-from ..particles import FLUID, WALL, ParticleSet
+from ..particles import ParticleSet
 from ..probes import Probe
 from ..scheme import Scheme
 from ..solver import Domain
 from .base import Scene
-
-
-def hydrostatic_density(depth_below_surface: np.ndarray, rho0: float, c0: float,
-                        gamma: float, g: float) -> np.ndarray:
-    """Tait-consistent density of still water: p(rho) = rho0 g (H - y) exactly."""
-    return rho0 * (1.0 + gamma * g * depth_below_surface / c0**2) ** (1.0 / gamma)
+from .building import still_water, walls
 
 
 @dataclass
@@ -97,18 +92,11 @@ class HydrostaticTank(Scene):
 
     def particles(self) -> ParticleSet:
         dx, rho0 = self.dx, self.scheme.rho0
-        xf, yf = block(0.0, 0.0, self.width, self.depth, dx)
-        rho_f = hydrostatic_density(self.depth - yf, rho0, self.c0, self.scheme.gamma, self.gravity)
-        xw, yw = box_walls(0.0, 0.0, self.width, self.wall_height, dx, self.scheme.wall_layers())
-        x = np.concatenate([xf, xw])
-        y = np.concatenate([yf, yw])
-        rho = np.concatenate([rho_f, np.full(len(xw), rho0)])
-        kind = np.concatenate([np.full(len(xf), FLUID), np.full(len(xw), WALL)])
-        mass = np.concatenate([rho_f * dx * dx, np.full(len(xw), rho0 * dx * dx)])
-        pressure = np.where(kind == FLUID, rho0 * self.gravity * (self.depth - y), 0.0)
-        zeros = np.zeros(len(x))
-        return ParticleSet(x=x, y=y, u=zeros, v=zeros.copy(), rho=rho, p=pressure, m=mass,
-                           kind=kind)
+        fluid = still_water(*block(0.0, 0.0, self.width, self.depth, dx), self.depth, dx, rho0,
+                            self.c0, self.scheme.gamma, self.gravity)
+        tank = walls(*box_walls(0.0, 0.0, self.width, self.wall_height, dx,
+                                self.scheme.wall_layers()), dx, rho0)
+        return ParticleSet.concatenate([fluid, tank])
 
     def domain(self) -> Domain:
         pad = (self.scheme.wall_layers() + 2) * self.dx
