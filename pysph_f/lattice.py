@@ -24,19 +24,33 @@ def block(x0: float, y0: float, width: float, height: float, dx: float) -> tuple
 def box_walls(x_lo: float, y_lo: float, x_hi: float, y_hi: float, dx: float,
               n_layers: int, top: bool = False) -> tuple[np.ndarray, ...]:
     """Dummy-particle layers outside the box [x_lo, x_hi] x [y_lo, y_hi]: bed and both
-    side walls (and the lid when ``top``), corners filled, on the fluid's lattice.
+    side walls (and the lid when ``top``), corners filled.
 
-    Returns x, y and the unit normal (normal_x, normal_y) of each particle: from the
-    particle towards the nearest point of the box, i.e. into the fluid (diagonal in
-    the corners)."""
-    pad = n_layers * dx
-    x, y = block(x_lo - pad, y_lo - pad, (x_hi - x_lo) + 2 * pad,
-                 (y_hi - y_lo) + (2 * pad if top else pad), dx)
-    inside = (x > x_lo) & (x < x_hi) & (y > y_lo)
+    Each wall's layers sit at (k + 1/2) dx from its face, whatever the box size, so the
+    fluid sees the wall where the box says. Along the bed and lid the spacing is
+    stretched to divide x_hi - x_lo evenly; each particle's area says so.
+
+    Returns x, y, the unit normal (normal_x, normal_y) from the particle towards the
+    nearest point of the box, i.e. into the fluid (diagonal in the corners), and area.
+    """
+    depth = (np.arange(n_layers) + 0.5) * dx
+    n_along = max(1, int(round((x_hi - x_lo) / dx)))
+    along = x_lo + (np.arange(n_along) + 0.5) * (x_hi - x_lo) / n_along
+    side_top = y_hi + (n_layers * dx if top else 0.0)
+    n_up = int(np.floor((side_top - y_lo) / dx + 1e-9)) + n_layers
+    up = y_lo - n_layers * dx + (np.arange(n_up) + 0.5) * dx
+
+    parts = [np.meshgrid(along, y_lo - depth),              # bed
+             np.meshgrid(x_lo - depth, up),                 # left wall and its corners
+             np.meshgrid(x_hi + depth, up)]                 # right wall and its corners
+    areas = [np.full(n_along * n_layers, dx * (x_hi - x_lo) / n_along),
+             np.full(n_layers * n_up, dx * dx), np.full(n_layers * n_up, dx * dx)]
     if top:
-        inside &= y < y_hi
-    x, y = x[~inside], y[~inside]
+        parts.append(np.meshgrid(along, y_hi + depth))
+        areas.append(areas[0])
+    x = np.concatenate([gx.ravel() for gx, _ in parts])
+    y = np.concatenate([gy.ravel() for _, gy in parts])
     to_box_x = np.clip(x, x_lo, x_hi) - x
     to_box_y = np.clip(y, y_lo, y_hi if top else np.inf) - y
     length = np.hypot(to_box_x, to_box_y)
-    return x, y, to_box_x / length, to_box_y / length
+    return x, y, to_box_x / length, to_box_y / length, np.concatenate(areas)

@@ -1,6 +1,7 @@
 """Scenes: each owns its geometry, its probes and its comparison with references."""
 
 from .base import Scene
+from .dam_break import DamBreak, MartinMoyce
 from .hydrostatic import HydrostaticTank
 
-__all__ = ["HydrostaticTank", "Scene"]
+__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "Scene"]

@@ -26,9 +26,9 @@ def still_water(x: np.ndarray, y: np.ndarray, surface: float, dx: float, rho0: f
 
 
 def walls(x: np.ndarray, y: np.ndarray, normal_x: np.ndarray, normal_y: np.ndarray,
-          dx: float, rho0: float, kind: int = WALL) -> ParticleSet:
-    """Dummy particles of mass rho0 dx^2; pressure and density are set by the core."""
+          area: np.ndarray, rho0: float, kind: int = WALL) -> ParticleSet:
+    """Dummy particles of mass rho0 * area; pressure and density are set by the core."""
     zeros = np.zeros(len(x))
     return ParticleSet(x=x, y=y, u=zeros, v=zeros.copy(), rho=np.full(len(x), rho0),
-                       p=zeros.copy(), m=np.full(len(x), rho0 * dx * dx),
+                       p=zeros.copy(), m=rho0 * np.asarray(area, dtype=float),
                        kind=np.full(len(x), kind), normal_x=normal_x, normal_y=normal_y)

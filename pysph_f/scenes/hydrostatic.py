@@ -95,7 +95,7 @@ class HydrostaticTank(Scene):
         fluid = still_water(*block(0.0, 0.0, self.width, self.depth, dx), self.depth, dx, rho0,
                             self.c0, self.scheme.gamma, self.gravity)
         tank = walls(*box_walls(0.0, 0.0, self.width, self.wall_height, dx,
-                                self.scheme.wall_layers()), dx, rho0)
+                                self.scheme.wall_layers()), rho0)
         return ParticleSet.concatenate([fluid, tank])
 
     def domain(self) -> Domain:

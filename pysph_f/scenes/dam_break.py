@@ -1,0 +1,219 @@
+"""Collapse of a water column on a dry bed: the standard validation of free-surface SPH.
+
+A column of height H and length L rests against the left wall of a tank and is
+released at t = 0 in hydrostatic equilibrium. Probes sampled in the step loop give
+the front along the bed, the residual column height at the upstream wall, wall
+pressures on the downstream wall and the energy budget. Comparison functions read
+the experiments shipped in cases/reference (Martin & Moyce 1952, Koshizuka & Oka
+1996, Buchner 2002).
+
+Built-in cases: ``dam-break`` (Zhou / Buchner, as in Colagrossi & Landrini 2003) and
+``martin-moyce`` (column a wide and 2a high on a long dry bed).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+
+from ..errors import CaseError
+from ..lattice import block, box_walls
+from ..particles import ParticleSet
+from ..probes import Probe
+from ..scheme import Scheme
+from ..solver import Domain
+from .base import Scene
+from .building import still_water, walls
+
+
+@dataclass
+class DamBreak(Scene):
+    """Dam break in a rectangular tank.
+
+    column_height    H, height of the water column [m]
+    column_length    L, length of the column along the bed [m]
+    tank_length      distance from the upstream to the downstream wall [m]
+    tank_height      height of the side walls [m]
+    resolution       H / dx, particles across the column height
+    pressure_probes  heights [m] of the pressure probes on the downstream wall
+    front_band       height above the bed, in particle spacings, within which the
+                     furthest fluid particle marks the front
+    gravity          g [m/s^2]
+    t_end_star       end time of the standard run, in units of sqrt(H / g)
+    scheme           numerical scheme
+    """
+
+    name: ClassVar[str] = "dam-break"
+    description: ClassVar[str] = ("dam break, Zhou / Buchner set-up of Colagrossi & Landrini "
+                                  "(2003): front, wall pressure P1, energy")
+
+    column_height: float = 0.6
+    column_length: float = 1.2
+    tank_length: float = 3.22
+    tank_height: float = 1.8
+    resolution: int = 40
+    pressure_probes: tuple[float, ...] = (0.12, 0.16)
+    front_band: float = 2.0
+    gravity: float = 9.81
+    t_end_star: float = 8.0
+    scheme: Scheme = field(default_factory=Scheme)
+
+    def __post_init__(self):
+        self.pressure_probes = tuple(float(y) for y in self.pressure_probes)
+        for name in ("column_height", "column_length", "tank_length", "tank_height",
+                     "gravity", "t_end_star", "front_band"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+                raise CaseError(name, f"must be a positive number, got {value!r}")
+        if not isinstance(self.resolution, int) or isinstance(self.resolution, bool):
+            raise CaseError("resolution", f"must be an integer H/dx, got {self.resolution!r}")
+        if self.column_length > self.tank_length:
+            raise CaseError("column_length", f"{self.column_length} m exceeds the tank length "
+                                             f"{self.tank_length} m: the fluid is outside the tank")
+        if self.column_height > self.tank_height:
+            raise CaseError("column_height", f"{self.column_height} m exceeds the tank height "
+                                             f"{self.tank_height} m: the fluid is outside the tank")
+        thinnest = min(self.column_height, self.column_length)
+        if thinnest / self.dx < 2 * self.scheme.support_factor * self.scheme.h_ratio:
+            raise CaseError("resolution", f"{self.resolution} is too coarse: the column is "
+                                          f"{thinnest / self.dx:.1f} particles across, less than "
+                                          f"two kernel supports")
+        for y in self.pressure_probes:
+            if not 0 < y < self.tank_height:
+                raise CaseError("pressure_probes", f"probe height {y} m is not on the "
+                                                   f"downstream wall (0, {self.tank_height})")
+
+    # --- scales ----------------------------------------------------------------
+
+    @property
+    def dx(self) -> float:
+        return self.column_height / self.resolution
+
+    @property
+    def reference_speed(self) -> float:
+        """sqrt(g H); the front moves at about 2 sqrt(g H) (Ritter)."""
+        return math.sqrt(self.gravity * self.column_height)
+
+    @property
+    def time_scale(self) -> float:
+        return math.sqrt(self.column_height / self.gravity)
+
+    @property
+    def default_t_end(self) -> float:
+        return self.t_end_star * self.time_scale
+
+    @property
+    def default_probe_interval(self) -> float:
+        # resolves the impact peak: 0.005 in t sqrt(g/H), a tenth of the low-pass window
+        return 0.005 * self.time_scale
+
+    # --- geometry --------------------------------------------------------------
+
+    def particles(self) -> ParticleSet:
+        dx, rho0 = self.dx, self.scheme.rho0
+        column = still_water(*block(0.0, 0.0, self.column_length, self.column_height, dx),
+                             self.column_height, dx, rho0, self.c0, self.scheme.gamma,
+                             self.gravity)
+        tank = walls(*box_walls(0.0, 0.0, self.tank_length, self.tank_height, dx,
+                                self.scheme.wall_layers()), rho0)
+        return ParticleSet.concatenate([column, tank])
+
+    def domain(self) -> Domain:
+        pad = (self.scheme.wall_layers() + 2) * self.dx
+        # open top: splashes may rise above the walls without ending the run
+        return Domain(lo=(-pad, -pad), hi=(self.tank_length + pad, 2.0 * self.tank_height))
+
+    def probe_name(self, y: float) -> str:
+        return f"p_wall_y{y:.3f}"
+
+    def probes(self) -> list[Probe]:
+        probes = [Probe.front("front", 0.0, self.front_band * self.dx),
+                  Probe.column_height("column_height", 0.0, self.front_band * self.dx)]
+        probes += [Probe.pressure(self.probe_name(y), self.tank_length, y)
+                   for y in self.pressure_probes]
+        return probes + Probe.energies()
+
+    # --- comparison with experiments -------------------------------------------
+
+    def front_series(self, times: np.ndarray, front: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(T, Z) in the Martin & Moyce convention: Z = x / L, T = t sqrt(2 g / L)."""
+        return times * math.sqrt(2 * self.gravity / self.column_length), front / self.column_length
+
+    def pressure_star(self, pressure: np.ndarray) -> np.ndarray:
+        return pressure / (self.scheme.rho0 * self.gravity * self.column_height)
+
+
+def front_error(T: np.ndarray, Z: np.ndarray, reference: np.ndarray, z_max: float = 3.5) -> float:
+    """RMS relative difference in Z at the reference times, where Z_ref <= z_max."""
+    T_ref, Z_ref = reference[:, 0], reference[:, 1]
+    keep = (Z_ref <= z_max) & (T_ref <= T.max())
+    Z_sim = np.interp(T_ref[keep], T, Z)
+    return float(np.sqrt(np.mean(((Z_sim - Z_ref[keep]) / Z_ref[keep]) ** 2)))
+
+
+def moving_average(t: np.ndarray, values: np.ndarray, window: float) -> np.ndarray:
+    """Centred running mean over a time window (samples need not be uniform)."""
+    cumulative = np.concatenate([[0.0], np.cumsum(values)])
+    lo = np.searchsorted(t, t - 0.5 * window, side="left")
+    hi = np.searchsorted(t, t + 0.5 * window, side="right")
+    return (cumulative[hi] - cumulative[lo]) / (hi - lo)
+
+
+def impact_time(t_star: np.ndarray, p_star: np.ndarray, threshold: float = 0.2) -> float:
+    """First time p* exceeds the threshold, linearly interpolated; NaN if never."""
+    above = np.nonzero(p_star > threshold)[0]
+    if len(above) == 0:
+        return math.nan
+    k = above[0]
+    if k == 0:
+        return float(t_star[0])
+    fraction = (threshold - p_star[k - 1]) / (p_star[k] - p_star[k - 1])
+    return float(t_star[k - 1] + fraction * (t_star[k] - t_star[k - 1]))
+
+
+def pressure_metrics(t_star: np.ndarray, p_star: np.ndarray, reference: np.ndarray,
+                     window: float = 0.05, span: tuple[float, float] = (2.3, 6.5)) -> dict:
+    """Impact time against the experiment's and the mean absolute difference in p*
+    over ``span``, the simulated signal low-passed by a centred running mean over
+    ``window`` in t sqrt(g/H) and read at the reference's sample times."""
+    order = np.argsort(reference[:, 0], kind="stable")
+    t_ref, p_ref = reference[order, 0], reference[order, 1]
+    smooth = moving_average(t_star, p_star, window)
+    inside = (t_ref >= span[0]) & (t_ref <= span[1]) & (t_ref <= t_star.max())
+    mad = float(np.mean(np.abs(np.interp(t_ref[inside], t_star, smooth) - p_ref[inside])))
+    t_impact = impact_time(t_star, smooth)
+    t_impact_ref = impact_time(t_ref, p_ref)
+    return {"impact_time": t_impact, "impact_time_reference": t_impact_ref,
+            "impact_delay": t_impact - t_impact_ref, "mean_abs_difference": mad,
+            "peak": float(np.max(smooth)), "window": window}
+
+
+MARTIN_MOYCE_A = 0.05715  # 2.25 in, the column base of Martin & Moyce's n^2 = 2 series
+
+
+@dataclass
+class MartinMoyce(DamBreak):
+    """Martin & Moyce (1952) n^2 = 2: a column a wide and 2a high on a dry bed long
+    enough (10 a) that the front does not reach the far wall while it is measured.
+    Koshizuka & Oka (1996) ran the same aspect ratio."""
+
+    name: ClassVar[str] = "martin-moyce"
+    description: ClassVar[str] = ("collapse of a column a wide and 2a high (Martin & Moyce "
+                                  "1952): front and residual height against experiment")
+
+    column_height: float = 2 * MARTIN_MOYCE_A
+    column_length: float = MARTIN_MOYCE_A
+    tank_length: float = 10 * MARTIN_MOYCE_A
+    tank_height: float = 4 * MARTIN_MOYCE_A
+    pressure_probes: tuple[float, ...] = ()
+    t_end_star: float = 3.0
+
+    def residual_height_series(self, times: np.ndarray,
+                               height: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(tau, H) in Martin & Moyce's Table 6 convention: tau = t sqrt(g / a),
+        H = eta / (n^2 a) with n^2 a the initial column height."""
+        return (times * math.sqrt(self.gravity / self.column_length),
+                height / self.column_height)
