@@ -8,7 +8,7 @@ module sph_integrator
                           STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN
     use sph_particles, only: particle_state_t, permute_state
     use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic
-    use sph_rates, only: compute_rates, update_fluid_pressure
+    use sph_rates, only: compute_rates, refresh_pressure
     use sph_motion, only: motion_t, move_bodies
     use sph_density_filter, only: filter_density
     use sph_probes, only: probe_set_t, sample_probes
@@ -30,6 +30,8 @@ module sph_integrator
         integer :: n_steps = 0
         real(wp) :: dt_min = huge(1.0_wp), dt_max = 0.0_wp, dt_sum = 0.0_wp
         integer :: failed_id = -1        ! particle id that triggered a failure
+        ! dt_min and dt_max are the steps the stability limits chose: a step shortened
+        ! to land on t_target counts in dt_sum only
     end type run_report_t
 
 contains
@@ -78,13 +80,16 @@ contains
                 clock%steps_since_reinit = 0
             end if
             if (probes%n > 0 .and. clock%t >= clock%next_probe_time) then
-                call update_fluid_pressure(state, scheme)
+                call refresh_pressure(state, cells, scheme)
                 call sample_probes(probes, state, cells, scheme, clock%t)
                 do while (clock%next_probe_time <= clock%t)
                     clock%next_probe_time = clock%next_probe_time + probes%interval
                 end do
             end if
-            if (clock%t >= t_target) exit
+            if (clock%t >= t_target) then
+                call refresh_pressure(state, cells, scheme)
+                exit
+            end if
 
             call compute_rates(state, cells, scheme, max_acceleration)
             max_speed = fastest_particle(state)
@@ -96,6 +101,8 @@ contains
                 report%failed_id = -1
                 return
             end if
+            report%dt_min = min(report%dt_min, dt)
+            report%dt_max = max(report%dt_max, dt)
             if (clock%t + dt * (1.0_wp + 1.0e-9_wp) >= t_target) dt = t_target - clock%t
 
             call save_old_state(state)
@@ -119,8 +126,6 @@ contains
             clock%step = clock%step + 1
             clock%steps_since_reinit = clock%steps_since_reinit + 1
             report%n_steps = report%n_steps + 1
-            report%dt_min = min(report%dt_min, dt)
-            report%dt_max = max(report%dt_max, dt)
             report%dt_sum = report%dt_sum + dt
         end do
     end subroutine advance_to

@@ -12,7 +12,7 @@ module sph_rates
     implicit none
     private
 
-    public :: compute_rates, update_fluid_pressure
+    public :: compute_rates, update_fluid_pressure, refresh_pressure
 
     real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
 
@@ -35,6 +35,25 @@ contains
             call rates_wendland_c2(state, cells, scheme, max_acceleration)
         end select
     end subroutine compute_rates
+
+    !> Pressure of every particle consistent with the current state: the fluid's from
+    !> the equation of state, the boundary's extrapolated (for output and probes).
+    subroutine refresh_pressure(state, cells, scheme)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(in) :: cells
+        type(scheme_t), intent(in) :: scheme
+
+        call update_fluid_pressure(state, scheme)
+        if (state%n_boundary == 0) return
+        select case (scheme%kernel)
+        case (KERNEL_CUBIC_SPLINE)
+            call extrapolate_boundary_cubic_spline(state, cells, scheme)
+        case (KERNEL_QUINTIC_SPLINE)
+            call extrapolate_boundary_quintic_spline(state, cells, scheme)
+        case default
+            call extrapolate_boundary_wendland_c2(state, cells, scheme)
+        end select
+    end subroutine refresh_pressure
 
     subroutine update_fluid_pressure(state, scheme)
         type(particle_state_t), intent(inout) :: state

@@ -20,7 +20,7 @@ from typing import Callable
 import numpy as np
 
 from ..io.run_directory import RunDirectory
-from . import hydrostatic
+from . import dam_break, hydrostatic
 from .animation import animate
 from .free_surface import detect_free_surface
 from .interpolation import Grid, interpolate
@@ -33,6 +33,8 @@ ENERGY_PROBES = ("kinetic_energy", "potential_energy", "elastic_energy")
 #: scene name -> function(run, folder) -> {figure name: path}
 SCENE_FIGURES: dict[str, Callable[[RunView, Path], dict[str, Path]]] = {
     "hydrostatic": hydrostatic.figures,
+    "dam-break": dam_break.figures,
+    "martin-moyce": dam_break.figures,
 }
 
 
