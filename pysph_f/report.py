@@ -50,9 +50,10 @@ def run_report(directory: RunDirectory) -> str:
     if status == "running":
         status = (f"running, or killed before it could finish (continue it with "
                   f"`pysph-f run --restart {directory.path}`)")
-    # the step loop shortens its last step to land on each output time
-    dt = ("dt {dt_min:.3g} / {dt_mean:.3g} / {dt_max:.3g} s (min / mean / max; the min "
-          "counts steps shortened to land on output times)".format(**summary)
+    # the step loop shortens its last step to land on each output time: min and max
+    # are over the steps the stability limits chose, the mean over all steps
+    dt = ("dt {dt_min:.3g} / {dt_mean:.3g} / {dt_max:.3g} s (min / mean / max; min and "
+          "max of the stability-limited steps)".format(**summary)
           if summary["dt_min"] is not None else "no steps")
     lines = [
         f"run {directory.path}: case {summary['case']} (scene {summary['scene']})",

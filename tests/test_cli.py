@@ -126,7 +126,9 @@ def test_run_writes_the_declared_output(finished_run):
     assert summary["status"] == "ok" and summary["case"] == "hydrostatic"
     assert summary["n_fluid"] == 200 and summary["n_wall"] > 0 and summary["steps"] > 0
     assert summary["t"] == pytest.approx(0.6) and summary["snapshots"] == 7
-    assert 0 < summary["dt_min"] <= summary["dt_mean"] <= summary["dt_max"]
+    # the mean counts the steps shortened to land on output times; min and max do not
+    assert 0 < summary["dt_min"] <= summary["dt_max"]
+    assert 0 < summary["dt_mean"] <= summary["dt_max"]
     assert summary["particle_steps_per_s"] > 0 and summary["wall_s"] > 0
     assert set(summary["probes"]) == {"p_bed_centre", "eta_centre", "kinetic_energy",
                                       "potential_energy", "elastic_energy"}

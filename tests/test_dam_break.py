@@ -34,8 +34,11 @@ def test_column_is_hydrostatic_and_walls_fill_the_support():
     assert ps.y[wall].min() == pytest.approx(-depth + 0.5 * scene.dx)
     assert ps.x[wall].max() == pytest.approx(scene.tank_length + depth - 0.5 * scene.dx)
     # normals point into the tank
-    bed = wall & (ps.x > 0) & (ps.x < scene.tank_length)
+    bed = wall & (ps.x > 0) & (ps.x < scene.tank_length) & (ps.y < 0)
     np.testing.assert_allclose(ps.normal_y[bed], 1.0)
+    lid = wall & (ps.x > 0) & (ps.x < scene.tank_length) & (ps.y > scene.tank_height)
+    assert lid.sum() == scene.scheme.wall_layers() * round(scene.tank_length / scene.dx)
+    np.testing.assert_allclose(ps.normal_y[lid], -1.0)
 
 
 @pytest.mark.parametrize("changes, parameter", [

@@ -93,8 +93,12 @@ contains
 
         status = 0
         n = size(x)
-        lo = [minval(x), minval(y)]
-        hi = [maxval(x), maxval(y)]
+        lo = huge(1.0_wp)
+        hi = -huge(1.0_wp)
+        do i = 1, n
+            lo = min(lo, [x(i), y(i)])
+            hi = max(hi, [x(i), y(i)])
+        end do
         do d = 1, 2
             if (cells%periodic(d)) then
                 cells%n_cells(d) = int(cells%period(d) / cells%search_radius)

@@ -66,7 +66,7 @@ contains
     end subroutine allocate_state
 
     !> Reorder every persistent field by `order` (new position -> old index).
-    !> Rates and q^n are recomputed after each sort, so they are not carried.
+    !> Pressure, rates and q^n are recomputed after each sort, so they are not carried.
     subroutine permute_state(state, order)
         type(particle_state_t), intent(inout) :: state
         integer, intent(in) :: order(:)
@@ -75,7 +75,6 @@ contains
         call permute_real(state%u)
         call permute_real(state%v)
         call permute_real(state%rho)
-        call permute_real(state%p)
         call permute_real(state%m)
         call permute_real(state%x_ref)
         call permute_real(state%y_ref)
@@ -89,23 +88,36 @@ contains
         call permute_int(state%id)
         call index_particle_kinds(state)
     contains
+        ! gather into the scratch array, then swap the two allocations: no copy back
         subroutine permute_real(field)
-            real(wp), intent(inout) :: field(:)
+            real(wp), allocatable, intent(inout) :: field(:)
+            real(wp), allocatable :: swap(:)
             integer :: k
-            !$omp parallel do default(none) shared(state, field, order) private(k)
+            !$omp parallel do default(none) shared(state, field, order) private(k) &
+            !$omp if (state%n > 20000) &
+            !$omp schedule(static)
             do k = 1, state%n
                 state%real_scratch(k) = field(order(k))
             end do
             !$omp end parallel do
-            field = state%real_scratch
+            call move_alloc(field, swap)
+            call move_alloc(state%real_scratch, field)
+            call move_alloc(swap, state%real_scratch)
         end subroutine permute_real
         subroutine permute_int(field)
-            integer, intent(inout) :: field(:)
+            integer, allocatable, intent(inout) :: field(:)
+            integer, allocatable :: swap(:)
             integer :: k
+            !$omp parallel do default(none) shared(state, field, order) private(k) &
+            !$omp if (state%n > 20000) &
+            !$omp schedule(static)
             do k = 1, state%n
                 state%int_scratch(k) = field(order(k))
             end do
-            field = state%int_scratch
+            !$omp end parallel do
+            call move_alloc(field, swap)
+            call move_alloc(state%int_scratch, field)
+            call move_alloc(swap, state%int_scratch)
         end subroutine permute_int
     end subroutine permute_state
 

@@ -37,6 +37,8 @@ class DamBreak(Scene):
     column_length    L, length of the column along the bed [m]
     tank_length      distance from the upstream to the downstream wall [m]
     tank_height      height of the side walls [m]
+    lid              close the tank with a lid at tank_height (the run-up on the
+                     downstream wall can otherwise spill over it)
     resolution       H / dx, particles across the column height
     pressure_probes  heights [m] of the pressure probes on the downstream wall
     front_band       height above the bed, in particle spacings, within which the
@@ -54,6 +56,7 @@ class DamBreak(Scene):
     column_length: float = 1.2
     tank_length: float = 3.22
     tank_height: float = 1.8
+    lid: bool = True
     resolution: int = 40
     pressure_probes: tuple[float, ...] = (0.12, 0.16)
     front_band: float = 2.0
@@ -68,6 +71,8 @@ class DamBreak(Scene):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
                 raise CaseError(name, f"must be a positive number, got {value!r}")
+        if not isinstance(self.lid, bool):
+            raise CaseError("lid", f"must be true or false, got {self.lid!r}")
         if not isinstance(self.resolution, int) or isinstance(self.resolution, bool):
             raise CaseError("resolution", f"must be an integer H/dx, got {self.resolution!r}")
         if self.column_length > self.tank_length:
@@ -118,13 +123,14 @@ class DamBreak(Scene):
                              self.column_height, dx, rho0, self.c0, self.scheme.gamma,
                              self.gravity)
         tank = walls(*box_walls(0.0, 0.0, self.tank_length, self.tank_height, dx,
-                                self.scheme.wall_layers()), rho0)
+                                self.scheme.wall_layers(), top=self.lid), rho0)
         return ParticleSet.concatenate([column, tank])
 
     def domain(self) -> Domain:
         pad = (self.scheme.wall_layers() + 2) * self.dx
-        # open top: splashes may rise above the walls without ending the run
-        return Domain(lo=(-pad, -pad), hi=(self.tank_length + pad, 2.0 * self.tank_height))
+        # an open tank leaves room above the walls for splashes
+        top = self.tank_height + pad if self.lid else 2.0 * self.tank_height
+        return Domain(lo=(-pad, -pad), hi=(self.tank_length + pad, top))
 
     def probe_name(self, y: float) -> str:
         return f"p_wall_y{y:.3f}"
@@ -208,6 +214,7 @@ class MartinMoyce(DamBreak):
     column_length: float = MARTIN_MOYCE_A
     tank_length: float = 10 * MARTIN_MOYCE_A
     tank_height: float = 4 * MARTIN_MOYCE_A
+    lid: bool = False
     pressure_probes: tuple[float, ...] = ()
     t_end_star: float = 3.0
 
