@@ -1,7 +1,8 @@
 """Cost of the core's passes against N and threads (issues 2 and 5).
 
 For a still-water tank of N fluid particles (with its wall layers), times inside
-Fortran: the cell sort (bin + permute), one full rate evaluation of the default
+Fortran: binning into the cell list (the neighbour rebuild proper), the full cell
+sort (binning plus reordering every particle array), one full rate evaluation of the default
 scheme, and the floor loop (distance and kernel gradient only over the same pairs).
 Reports seconds per particle per pass, the spread of that cost across N, the
 2-thread speed-up, and the rate evaluation as a multiple of the floor.
@@ -33,13 +34,14 @@ def time_tank(tank: HydrostaticTank, repeat: int) -> dict:
     ps = tank.particles()
     lo, hi = tank.domain().lo, tank.domain().hi
     s = tank.scheme
-    sort_s, rates_s, floor_s, status = _core.time_passes(
+    bin_s, sort_s, rates_s, floor_s, status = _core.time_passes(
         ps.x, ps.y, ps.u, ps.v, ps.rho, ps.m, ps.kind, KERNELS[s.kernel], s.h_ratio * tank.dx,
         tank.c0, s.rho0, s.gamma, -tank.gravity, s.alpha, DIFFUSION_FORMS[s.diffusion],
         s.delta, s.cfl, lo[0], lo[1], hi[0], hi[1], repeat)
     if status != 0:
         raise RuntimeError(f"time_passes failed with status {status}")
-    return dict(n=len(ps), n_fluid=ps.n_fluid, sort_s=sort_s, rates_s=rates_s, floor_s=floor_s)
+    return dict(n=len(ps), n_fluid=ps.n_fluid, bin_s=bin_s, sort_s=sort_s, rates_s=rates_s,
+                floor_s=floor_s)
 
 
 def main(argv=None) -> int:
@@ -62,7 +64,8 @@ def main(argv=None) -> int:
             row.update(threads=n_threads, repeat=repeat)
             rows.append(row)
             print(f"N={row['n']:>8d} fluid={row['n_fluid']:>8d} threads={n_threads} "
-                  f"sort {row['sort_s'] / row['n'] * 1e9:7.1f} ns/particle  "
+                  f"bin {row['bin_s'] / row['n'] * 1e9:6.1f}  "
+                  f"sort {row['sort_s'] / row['n'] * 1e9:6.1f} ns/particle  "
                   f"rates {row['rates_s'] / row['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
                   f"floor {row['floor_s'] / row['n_fluid'] * 1e9:7.1f}  "
                   f"rates/floor {row['rates_s'] / row['floor_s']:.2f}", flush=True)
@@ -71,9 +74,12 @@ def main(argv=None) -> int:
     print("\nsummary")
     for n_threads in args.threads:
         mine = [r for r in rows if r["threads"] == n_threads]
+        bin_cost = [r["bin_s"] / r["n"] for r in mine]
         sort_cost = [r["sort_s"] / r["n"] for r in mine]
         rate_cost = [r["rates_s"] / r["n_fluid"] for r in mine]
-        print(f"  threads={n_threads}: sort cost spread across N {max(sort_cost) / min(sort_cost):.2f}x,"
+        print(f"  threads={n_threads}: cost per particle, largest over smallest across N: "
+              f"binning {max(bin_cost) / min(bin_cost):.2f}x, "
+              f"sort {max(sort_cost) / min(sort_cost):.2f}x,"
               f" rate cost spread {max(rate_cost) / min(rate_cost):.2f}x")
     for size in sorted({r["n"] for r in rows}):
         by_threads = {r["threads"]: r for r in rows if r["n"] == size}

@@ -261,7 +261,8 @@ end subroutine kernel_moments
 ! rate evaluation and per floor loop (distance and kernel gradient only).
 subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, gravity_y, &
                        alpha, diffusion, delta, cfl, box_lo_x, box_lo_y, box_hi_x, box_hi_y, &
-                       n_repeat, sort_seconds, rates_seconds, floor_seconds, status)
+                       n_repeat, bin_seconds, sort_seconds, rates_seconds, floor_seconds, &
+                       status)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT
     use sph_particles, only: particle_state_t, allocate_state
@@ -275,7 +276,7 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     integer(c_int), intent(in) :: kind(n)
     real(c_double), intent(in) :: h, c0, rho0, gamma, gravity_y, alpha, delta, cfl
     real(c_double), intent(in) :: box_lo_x, box_lo_y, box_hi_x, box_hi_y
-    real(c_double), intent(out) :: sort_seconds, rates_seconds, floor_seconds
+    real(c_double), intent(out) :: bin_seconds, sort_seconds, rates_seconds, floor_seconds
     integer(c_int), intent(out) :: status
     !f2py integer, intent(hide), depend(x) :: n = len(x)
     !f2py threadsafe
@@ -286,6 +287,7 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     integer :: k
 
     status = STATUS_INVALID_INPUT
+    bin_seconds = 0
     sort_seconds = 0
     rates_seconds = 0
     floor_seconds = 0
@@ -319,6 +321,6 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h + cell_skin(scheme), &
                             [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], [.false., .false.], status)
     if (status /= 0) return
-    call time_pass_set(state, cells, scheme, n_repeat, sort_seconds, rates_seconds, &
-                       floor_seconds, checksum, status)
+    call time_pass_set(state, cells, scheme, n_repeat, bin_seconds, sort_seconds, &
+                       rates_seconds, floor_seconds, checksum, status)
 end subroutine time_passes

@@ -1,5 +1,6 @@
 !> Timings of the core's passes for the benchmarks, measured inside Fortran so that
-!> no Python overhead enters: the cell sort, one full rate evaluation, and the floor
+!> no Python overhead enters: binning into the cell list, the full cell sort (binning
+!> and reordering every particle array), one full rate evaluation, and the floor
 !> of a rate evaluation, a bare loop over the same pairs computing only the distance
 !> and the kernel gradient.
 module sph_timing
@@ -7,7 +8,7 @@ module sph_timing
     use sph_kernels, only: kernel_support_factor
     use sph_scheme, only: scheme_t
     use sph_particles, only: particle_state_t
-    use sph_cell_list, only: cell_list_t, neighbour_segments, MAX_SEGMENTS
+    use sph_cell_list, only: cell_list_t, neighbour_segments, sort_into_cells, MAX_SEGMENTS
     use sph_rates, only: compute_rates
     use sph_integrator, only: sort_particles
     !$ use omp_lib, only: omp_get_wtime
@@ -27,16 +28,24 @@ contains
 
     !> Seconds per call of each pass, averaged over n_repeat calls; `checksum` keeps
     !> the floor loop from being optimised away.
-    subroutine time_passes(state, cells, scheme, n_repeat, sort_seconds, rates_seconds, &
-                           floor_seconds, checksum, status)
+    subroutine time_passes(state, cells, scheme, n_repeat, bin_seconds, sort_seconds, &
+                           rates_seconds, floor_seconds, checksum, status)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(inout) :: cells
         type(scheme_t), intent(in) :: scheme
         integer, intent(in) :: n_repeat
-        real(wp), intent(out) :: sort_seconds, rates_seconds, floor_seconds, checksum
+        real(wp), intent(out) :: bin_seconds, sort_seconds, rates_seconds, floor_seconds
+        real(wp), intent(out) :: checksum
         integer, intent(out) :: status
         real(wp) :: started, max_acceleration
         integer :: k
+
+        started = wall_clock()
+        do k = 1, n_repeat
+            call sort_into_cells(cells, state%x, state%y, status)
+            if (status /= 0) return
+        end do
+        bin_seconds = (wall_clock() - started) / n_repeat
 
         started = wall_clock()
         do k = 1, n_repeat
