@@ -17,7 +17,6 @@ import csv
 import math
 import sys
 
-import numpy as np
 
 from pysph_f import _core, set_threads, threads
 from pysph_f.scheme import DIFFUSION_FORMS, KERNELS, Scheme

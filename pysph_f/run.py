@@ -28,7 +28,6 @@ import time
 from dataclasses import dataclass
 from typing import Callable
 
-from . import _core
 from .cases import Case, apply_overrides, case_from_document, parse_override
 from .errors import CaseError, SimulationError
 from .io.atomic import write_text_atomically
@@ -38,7 +37,7 @@ from .io.probe_csv import write_probe_csv
 from .io.run_directory import RunDirectory
 from .io.toml_writer import toml_text
 from .io.xdmf import XdmfIndex
-from .particles import BODY, FLUID, WALL, ParticleSet
+from .particles import BODY, FLUID, WALL
 from .progress import ProgressDisplay
 from .provenance import provenance
 from .solver import Solver, StepStats, threads
@@ -76,17 +75,6 @@ class Schedule:
         # the 1e-9 absorbs round-off in t - origin: t sits exactly on the last output
         k = math.floor((t - self.origin) / self.interval + 1e-9) + 1
         return min(self.origin + k * self.interval, self.t_end)
-
-
-def output_particles(solver: Solver) -> ParticleSet:
-    """The particles as written: fluid pressure from the equation of state at the
-    current density (the core last evaluated it at the predictor stage)."""
-    particles = solver.particles.copy()
-    fluid = particles.kind == FLUID
-    scheme = solver.scheme
-    particles.p[fluid] = _core.eos_pressure(particles.rho[fluid], scheme.rho0, solver.c0,
-                                            scheme.gamma)
-    return particles
 
 
 def _run_metadata(case: Case, solver: Solver, resolved: dict) -> dict:
@@ -130,7 +118,8 @@ class _Run:
 
     def snapshot(self, attributes: dict | None = None) -> None:
         solver = self.solver
-        self.writer.write_step(output_particles(solver), solver.t, solver.step, attributes)
+        # the core returns the pressure of the state it returns, walls included
+        self.writer.write_step(solver.particles, solver.t, solver.step, attributes)
         self.n_snapshots += 1
         self.writer.write_probes(solver.series)
         write_probe_csv(self.directory.probe_csv, solver.series)

@@ -6,12 +6,11 @@ References (copies in cases/reference, with their source headers):
 - Buchner (2002) pressure at P1 on the downstream wall, Zhou set-up.
 """
 
-import math
 
 import numpy as np
 import pytest
 
-from pysph_f import CaseError, Scheme
+from pysph_f import CaseError
 from pysph_f.particles import FLUID, WALL
 from pysph_f.reference import load_reference
 from pysph_f.scenes import DamBreak, MartinMoyce

@@ -99,8 +99,12 @@ class DamBreak(Scene):
 
     @property
     def reference_speed(self) -> float:
-        """sqrt(g H); the front moves at about 2 sqrt(g H) (Ritter)."""
-        return math.sqrt(self.gravity * self.column_height)
+        """2 sqrt(g H), the shallow-water (Ritter) front speed: the largest speed of the
+        flow, so that c0 = c_factor times it keeps the Mach number below 1 / c_factor.
+        (With c0 = 10 sqrt(g H) the front runs at Mach 0.2, and the release wave's
+        elastic energy pushed the total energy 0.3 to 0.5 % above its initial value
+        at H/dx = 80 to 160.)"""
+        return 2.0 * math.sqrt(self.gravity * self.column_height)
 
     @property
     def time_scale(self) -> float:
