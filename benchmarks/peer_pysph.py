@@ -1,0 +1,247 @@
+"""PySPH and pysph_f side by side on the Koshizuka & Oka dam break (issue 5, item 3).
+
+Column 1 x 2 (L = 1, H = 2) in an open 4 x 4 tank, run to t = 0.63 s, at the same dx,
+the same kernel (Wendland C2: PySPH's WendlandQuintic), the same h/dx = 1.3 and the
+same sound speed c0 = 10 sqrt(2 g H) (PySPH's example value; ours via c_factor). Each
+repeat runs PySPH's WCSPH and then each of our variants, alternately, all on the same
+number of OpenMP threads, so machine noise hits both. Reports the medians of wall time
+(the solve only), fluid particle-steps per second, fluid particle rate evaluations per
+second (PySPH's PEC integrator makes one evaluation per step, our modified Euler two)
+and the RMS relative front error against Koshizuka & Oka (Z <= 3.5).
+
+PySPH is never a dependency of pysph_f: it lives in its own virtual environment, and
+benchmarks/pysph_dam_break_driver.py is run by that interpreter (see
+benchmarks/README.md for the commands that create it).
+
+    python benchmarks/peer_pysph.py [--pysph-python /tmp/pysph_venv/bin/python]
+        [--dx 0.04 0.03] [--repeat 3] [--threads 2] [--csv benchmarks/results/peer_pysph.csv]
+
+Cost on 2 cores: about 10 s per repeat at dx = 0.04 and 25 s at dx = 0.03 for PySPH,
+similar or less per variant of ours; the defaults take about 4 minutes. The first PySPH
+run also compiles its generated code (about a minute, cached in ~/.pysph).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from pysph_f import Scheme, set_threads, threads
+from pysph_f.reference import load_reference
+from pysph_f.scenes import DamBreak
+from pysph_f.scenes.dam_break import front_error
+
+HERE = Path(__file__).resolve().parent
+DRIVER = HERE / "pysph_dam_break_driver.py"
+DEFAULT_PYSPH_PYTHON = "/tmp/pysph_venv/bin/python"
+VENV_HOWTO = """\
+PySPH's interpreter {python} is missing or cannot import pysph. Create its own venv
+(never pysph_f's), e.g.:
+
+    python -m venv /tmp/pysph_venv
+    /tmp/pysph_venv/bin/pip install "numpy<2" "cython<3" mako setuptools cyarray compyle pytools
+    pip download --no-deps pysph==1.0b2 -d /tmp && tar xzf /tmp/pysph-1.0b2.tar.gz -C /tmp
+    # its gpu_nnps_base.pyx uses the old numpy C API, which the build forbids:
+    cd /tmp/pysph-1.0b2/pysph/base && rm -f gpu_nnps_base.cpp && sed -i -E \\
+        's/<unsigned int\\*> self\\.(_[a-z_]+)\\.data/<unsigned int*> np.PyArray_DATA(self.\\1)/' \\
+        gpu_nnps_base.pyx && cd -
+    /tmp/pysph_venv/bin/pip install --no-build-isolation /tmp/pysph-1.0b2
+
+then pass --pysph-python if it lives elsewhere."""
+
+COLUMN_LENGTH, COLUMN_HEIGHT, TANK = 1.0, 2.0, 4.0
+GRAVITY = 9.81
+T_FINAL = 0.63
+H_RATIO = 1.3
+# PySPH's example: c0 = 10 sqrt(2 g H); ours is c_factor * 2 sqrt(g H)
+C_FACTOR_LIKE_PYSPH = 10.0 * math.sqrt(2.0 * GRAVITY * COLUMN_HEIGHT) / (
+    2.0 * math.sqrt(GRAVITY * COLUMN_HEIGHT))
+PYSPH_EVALUATIONS_PER_STEP = 1   # PEC: predict, evaluate, correct
+OURS_EVALUATIONS_PER_STEP = 2    # modified Euler: predictor and corrector
+
+# our variants: the plain-WCSPH one is the closest match to PySPH's WCSPH (alpha = 0.1
+# as in its example, no density diffusion); delta-SPH is our default scheme's form
+OUR_VARIANTS = {
+    "wcsph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
+                    alpha=0.1, diffusion="off"),
+    "delta-sph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH),
+}
+
+
+def pysph_available(python: str) -> bool:
+    if not Path(python).exists():
+        return False
+    check = subprocess.run([python, "-c", "import pysph, pysph.examples.dam_break_2d"],
+                           capture_output=True)
+    return check.returncode == 0
+
+
+def run_pysph(python: str, dx: float, n_threads: int, workdir: Path,
+              t_final: float, nnps: str) -> dict:
+    result = workdir / f"pysph_dx{dx:g}.json"
+    command = [python, str(DRIVER), "--openmp", "--nnps", nnps,
+               "--dx", str(dx), "--hdx", str(H_RATIO), "--tf", str(t_final),
+               "--disable-output", "-q", "--result", str(result),
+               "-d", str(workdir / f"pysph_dx{dx:g}_output")]
+    env = dict(os.environ, OMP_NUM_THREADS=str(n_threads))
+    done = subprocess.run(command, env=env, capture_output=True, text=True, cwd=workdir)
+    if done.returncode != 0:
+        raise RuntimeError(f"PySPH failed (status {done.returncode}):\n{done.stderr[-2000:]}")
+    data = json.loads(result.read_text())
+    t, x = np.asarray(data["front_t"]), np.asarray(data["front_x"])
+    T = t * math.sqrt(2 * GRAVITY / COLUMN_LENGTH)
+    return dict(code="pysph", variant="wcsph", n_fluid=data["n_fluid"],
+                n_total=data["n_fluid"] + data["n_boundary"], steps=data["steps"],
+                wall_s=data["solve_seconds"], evaluations_per_step=PYSPH_EVALUATIONS_PER_STEP,
+                c0=data["c0"], T=T, Z=x / COLUMN_LENGTH, t_final=data["t_final"])
+
+
+def run_ours(variant: str, dx: float, t_final: float) -> dict:
+    scene = DamBreak(column_height=COLUMN_HEIGHT, column_length=COLUMN_LENGTH,
+                     tank_length=TANK, tank_height=TANK, lid=False,
+                     resolution=int(round(COLUMN_HEIGHT / dx)), pressure_probes=(),
+                     gravity=GRAVITY, t_end_star=t_final / math.sqrt(COLUMN_HEIGHT / GRAVITY),
+                     scheme=OUR_VARIANTS[variant])
+    solver = scene.solver()
+    solver.advance_to(scene.default_t_end)
+    T, Z = scene.front_series(solver.series.times, solver.series["front"])
+    n_fluid = int(solver.particles.n_fluid)
+    return dict(code="pysph_f", variant=variant, n_fluid=n_fluid, n_total=len(solver.particles),
+                steps=solver.stats.steps, wall_s=solver.stats.wall_seconds,
+                evaluations_per_step=OURS_EVALUATIONS_PER_STEP, c0=scene.c0, T=T, Z=Z,
+                t_final=solver.t)
+
+
+def finish_row(row: dict, reference: np.ndarray, dx: float, repeat: int) -> dict:
+    particle_steps = row["n_fluid"] * row["steps"]
+    row.update(dx=dx, repeat=repeat,
+               fluid_particle_steps_per_s=particle_steps / row["wall_s"],
+               fluid_rate_evaluations_per_s=particle_steps * row["evaluations_per_step"]
+               / row["wall_s"],
+               front_error_ko=front_error(row["T"], row["Z"], reference))
+    return row
+
+
+def medians(rows: list[dict]) -> list[dict]:
+    keys = sorted({(r["dx"], r["code"], r["variant"]) for r in rows},
+                  key=lambda k: (-k[0], k[1] != "pysph", k[2]))
+    summary = []
+    for dx, code, variant in keys:
+        mine = [r for r in rows if (r["dx"], r["code"], r["variant"]) == (dx, code, variant)]
+        summary.append(dict(
+            dx=dx, code=code, variant=variant, runs=len(mine), n_fluid=mine[0]["n_fluid"],
+            n_total=mine[0]["n_total"], steps=statistics.median(r["steps"] for r in mine),
+            wall_s=statistics.median(r["wall_s"] for r in mine),
+            fluid_particle_steps_per_s=statistics.median(
+                r["fluid_particle_steps_per_s"] for r in mine),
+            fluid_rate_evaluations_per_s=statistics.median(
+                r["fluid_rate_evaluations_per_s"] for r in mine),
+            front_error_ko=statistics.median(r["front_error_ko"] for r in mine)))
+    return summary
+
+
+def table(summary: list[dict], n_threads: int, t_final: float) -> str:
+    lines = [f"medians, {n_threads} OpenMP threads, t = {t_final} s, h/dx = {H_RATIO}, "
+             f"Wendland C2, c0 = 10 sqrt(2gH)",
+             "dx     code     variant    runs fluid  total  steps   wall s  "
+             "M fluid p-steps/s  M fluid evals/s  front err vs K&O"]
+    for s in summary:
+        lines.append(f"{s['dx']:<6g} {s['code']:<8s} {s['variant']:<10s} {s['runs']:>4d} "
+                     f"{s['n_fluid']:>5d} {s['n_total']:>6d} {s['steps']:>6.0f} "
+                     f"{s['wall_s']:>8.2f}  {s['fluid_particle_steps_per_s'] / 1e6:>17.2f}  "
+                     f"{s['fluid_rate_evaluations_per_s'] / 1e6:>15.2f}  "
+                     f"{s['front_error_ko']:>16.3f}")
+    lines.append("")
+    lines.append("ours over PySPH at equal dx: wall-time ratio (PySPH s / ours s), "
+                 "rate evaluations per second ratio (ours / PySPH), particle-steps ratio")
+    for s in summary:
+        if s["code"] != "pysph_f":
+            continue
+        peer = [p for p in summary if p["code"] == "pysph" and p["dx"] == s["dx"]]
+        if not peer:
+            continue
+        p = peer[0]
+        evaluations = s["fluid_rate_evaluations_per_s"] / p["fluid_rate_evaluations_per_s"]
+        steps = s["fluid_particle_steps_per_s"] / p["fluid_particle_steps_per_s"]
+        lines.append(f"  dx = {s['dx']:<5g} {s['variant']:<10s} faster by "
+                     f"{p['wall_s'] / s['wall_s']:5.2f}x, evaluations/s {evaluations:5.2f}x, "
+                     f"particle-steps/s {steps:5.2f}x")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--pysph-python", default=DEFAULT_PYSPH_PYTHON,
+                        help="interpreter of the venv that has PySPH 1.0b2")
+    parser.add_argument("--dx", type=float, nargs="+", default=[0.04, 0.03])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--threads", type=int, default=2)
+    # PySPH's default linked list crashes at t ~ 0.94 s, after our end time; its spatial
+    # hash ('sh') completes longer runs but ran 15x slower here at dx = 0.04
+    parser.add_argument("--nnps", default="ll", help="PySPH's neighbour search")
+    parser.add_argument("--t-final", type=float, default=T_FINAL,
+                        help="end time [s]; shorter only to try the script out")
+    parser.add_argument("--variants", nargs="+", default=list(OUR_VARIANTS),
+                        choices=list(OUR_VARIANTS))
+    parser.add_argument("--csv", default=str(HERE / "results" / "peer_pysph.csv"))
+    args = parser.parse_args(argv)
+
+    if not pysph_available(args.pysph_python):
+        print(VENV_HOWTO.format(python=args.pysph_python), file=sys.stderr)
+        return 2
+    reference = load_reference("dambreak_front_koshizuka_oka_1996.csv")
+    original_threads = threads()
+    set_threads(args.threads)
+    print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {platform.node()}, "
+          f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, "
+          f"load {os.getloadavg()[0]:.2f}", flush=True)
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="peer_pysph_") as scratch:
+        workdir = Path(scratch)
+        for dx in args.dx:
+            for repeat in range(args.repeat):
+                # alternate the codes within each repeat so that drifts in machine load
+                # hit both
+                runs = [lambda dx=dx: run_pysph(args.pysph_python, dx, args.threads, workdir,
+                                                args.t_final, args.nnps)]
+                runs += [lambda v=v, dx=dx: run_ours(v, dx, args.t_final)
+                         for v in args.variants]
+                for run in runs:
+                    row = finish_row(run(), reference, dx, repeat)
+                    rows.append(row)
+                    print(f"dx={dx:g} repeat {repeat} {row['code']:<8s} {row['variant']:<10s} "
+                          f"fluid {row['n_fluid']:>6d} steps {row['steps']:>6d} "
+                          f"wall {row['wall_s']:7.2f} s  "
+                          f"{row['fluid_particle_steps_per_s'] / 1e6:5.2f} M fluid p-steps/s  "
+                          f"front error {row['front_error_ko']:.3f}  (t = {row['t_final']:.3f})",
+                          flush=True)
+    set_threads(original_threads)
+
+    summary = medians(rows)
+    print()
+    print(table(summary, args.threads, args.t_final))
+    csv_path = Path(args.csv)
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    columns = [k for k in rows[0] if k not in ("T", "Z")]
+    with open(csv_path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    print(f"\nper-run rows in {csv_path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
