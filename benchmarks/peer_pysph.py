@@ -52,7 +52,8 @@ PySPH's interpreter {python} is missing or cannot import pysph. Create its own v
 
     python -m venv /tmp/pysph_venv
     /tmp/pysph_venv/bin/pip install "numpy<2" "cython<3" mako setuptools cyarray compyle pytools
-    pip download --no-deps pysph==1.0b2 -d /tmp && tar xzf /tmp/pysph-1.0b2.tar.gz -C /tmp
+    /tmp/pysph_venv/bin/pip download --no-deps pysph==1.0b2 -d /tmp
+    tar xzf /tmp/pysph-1.0b2.tar.gz -C /tmp
     # its gpu_nnps_base.pyx uses the old numpy C API, which the build forbids:
     cd /tmp/pysph-1.0b2/pysph/base && rm -f gpu_nnps_base.cpp && sed -i -E \\
         's/<unsigned int\\*> self\\.(_[a-z_]+)\\.data/<unsigned int*> np.PyArray_DATA(self.\\1)/' \\
@@ -189,7 +190,7 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--threads", type=int, default=2)
     # PySPH's default linked list crashes at t ~ 0.94 s, after our end time; its spatial
-    # hash ('sh') completes longer runs but ran 15x slower here at dx = 0.04
+    # hash ('sh') completes longer runs but ran 15x slower at dx = 0.04 on a loaded machine
     parser.add_argument("--nnps", default="ll", help="PySPH's neighbour search")
     parser.add_argument("--t-final", type=float, default=T_FINAL,
                         help="end time [s]; shorter only to try the script out")
