@@ -16,9 +16,10 @@ benchmarks/README.md for the commands that create it).
     python benchmarks/peer_pysph.py [--pysph-python /tmp/pysph_venv/bin/python]
         [--dx 0.04 0.03] [--repeat 3] [--threads 2] [--csv benchmarks/results/peer_pysph.csv]
 
-Cost on 2 cores: about 10 s per repeat at dx = 0.04 and 25 s at dx = 0.03 for PySPH,
-similar or less per variant of ours; the defaults take about 4 minutes. The first PySPH
-run also compiles its generated code (about a minute, cached in ~/.pysph).
+Cost on 2 idle cores: a repeat (PySPH and both our variants) takes about 7 s at dx = 0.04,
+15 s at 0.03 and 50 s at 0.02; the defaults take about a minute and a half, and
+--dx 0.04 0.03 0.025 0.02 about 5 minutes. The first PySPH run also compiles its
+generated code (about a minute, cached in ~/.pysph). Time it on an idle machine only.
 """
 
 from __future__ import annotations
@@ -81,6 +82,16 @@ OUR_VARIANTS = {
 }
 
 
+def our_column(dx: float) -> dict:
+    """Our DamBreak's lattice at nominal dx: H/dx is rounded to an integer resolution, so
+    the spacing used is H / resolution and the column round(L / spacing) particles wide
+    (at dx = 0.03: 34 x 67 at 0.02985). PySPH is given the same spacing and counts."""
+    resolution = int(round(COLUMN_HEIGHT / dx))
+    spacing = COLUMN_HEIGHT / resolution
+    return {"resolution": resolution, "dx_used": spacing,
+            "columns": int(round(COLUMN_LENGTH / spacing)), "rows": resolution}
+
+
 def pysph_available(python: str) -> bool:
     if not Path(python).exists():
         return False
@@ -92,8 +103,10 @@ def pysph_available(python: str) -> bool:
 def run_pysph(python: str, dx: float, n_threads: int, workdir: Path,
               t_final: float, nnps: str) -> dict:
     result = workdir / f"pysph_dx{dx:g}.json"
+    column = our_column(dx)
     command = [python, str(DRIVER), "--openmp", "--nnps", nnps,
-               "--dx", str(dx), "--hdx", str(H_RATIO), "--tf", str(t_final),
+               "--dx", repr(column["dx_used"]), "--columns", str(column["columns"]),
+               "--rows", str(column["rows"]), "--hdx", str(H_RATIO), "--tf", str(t_final),
                "--disable-output", "-q", "--result", str(result),
                "-d", str(workdir / f"pysph_dx{dx:g}_output")]
     env = dict(os.environ, OMP_NUM_THREADS=str(n_threads))
@@ -112,7 +125,7 @@ def run_pysph(python: str, dx: float, n_threads: int, workdir: Path,
 def run_ours(variant: str, dx: float, t_final: float) -> dict:
     scene = DamBreak(column_height=COLUMN_HEIGHT, column_length=COLUMN_LENGTH,
                      tank_length=TANK, tank_height=TANK, lid=False,
-                     resolution=int(round(COLUMN_HEIGHT / dx)), pressure_probes=(),
+                     resolution=our_column(dx)["resolution"], pressure_probes=(),
                      gravity=GRAVITY, t_end_star=t_final / math.sqrt(COLUMN_HEIGHT / GRAVITY),
                      scheme=OUR_VARIANTS[variant])
     solver = scene.solver()
@@ -127,7 +140,7 @@ def run_ours(variant: str, dx: float, t_final: float) -> dict:
 
 def finish_row(row: dict, reference: np.ndarray, dx: float, repeat: int) -> dict:
     particle_steps = row["n_fluid"] * row["steps"]
-    row.update(dx=dx, repeat=repeat,
+    row.update(dx=dx, dx_used=our_column(dx)["dx_used"], repeat=repeat,
                fluid_particle_steps_per_s=particle_steps / row["wall_s"],
                fluid_rate_evaluations_per_s=particle_steps * row["evaluations_per_step"]
                / row["wall_s"],
@@ -221,6 +234,10 @@ def main(argv=None) -> int:
                          for v in args.variants]
                 for run in runs:
                     row = finish_row(run(), reference, dx, repeat)
+                    first = next(r for r in rows + [row] if r["dx"] == dx)
+                    if row["n_fluid"] != first["n_fluid"]:
+                        print(f"warning: {row['code']} has {row['n_fluid']} fluid particles, "
+                              f"{first['code']} {first['n_fluid']}", file=sys.stderr)
                     rows.append(row)
                     print(f"dx={dx:g} repeat {repeat} {row['code']:<8s} {row['variant']:<10s} "
                           f"fluid {row['n_fluid']:>6d} steps {row['steps']:>6d} "

@@ -37,6 +37,11 @@ class ConsistentDamBreak(example.DamBreak2D):
         super().add_user_options(group)
         group.add_argument("--result", action="store", dest="result", default="result.json",
                            help="JSON file for counts, timing and the front series.")
+        # pysph_f's column at H/dx = resolution: passed so both codes hold the same particles
+        group.add_argument("--columns", action="store", type=int, dest="columns", default=0,
+                           help="Particles across the column (default round(L/dx)).")
+        group.add_argument("--rows", action="store", type=int, dest="rows", default=0,
+                           help="Particles up the column (default round(2L/dx)).")
 
     def consume_user_options(self):
         super().consume_user_options()
@@ -51,8 +56,9 @@ class ConsistentDamBreak(example.DamBreak2D):
                              height=example.container_height, base_center=[2, 0],
                              num_layers=4)
         # the wall faces lie half a spacing inside the inner layers: fluid fills
-        # [dx/2, dx/2 + L] x [dx/2, dx/2 + H] with particles at cell centres
-        nx, ny = int(round(L / dx)), int(round(H / dx))
+        # [dx/2, dx/2 + nx dx] x [dx/2, dx/2 + ny dx] with particles at cell centres
+        nx = self.options.columns or int(round(L / dx))
+        ny = self.options.rows or int(round(H / dx))
         xf, yf = np.meshgrid(dx * (1 + np.arange(nx)), dx * (1 + np.arange(ny)))
         fluid = get_particle_array(name="fluid", x=xf.ravel(), y=yf.ravel(), h=h, m=m,
                                    rho=example.ro)
