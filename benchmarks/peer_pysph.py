@@ -203,7 +203,7 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--threads", type=int, default=2)
     # PySPH's default linked list crashes at t ~ 0.94 s, after our end time; its spatial
-    # hash ('sh') completes longer runs but ran 15x slower at dx = 0.04 on a loaded machine
+    # hash ('sh') completes longer runs but took 1.5x as long at dx = 0.04 (3.5 s, not 2.3)
     parser.add_argument("--nnps", default="ll", help="PySPH's neighbour search")
     parser.add_argument("--t-final", type=float, default=T_FINAL,
                         help="end time [s]; shorter only to try the script out")
