@@ -75,6 +75,8 @@ OURS_EVALUATIONS_PER_STEP = 2    # modified Euler: predictor and corrector
 
 # our variants: the plain-WCSPH one is the closest match to PySPH's WCSPH (alpha = 0.1
 # as in its example, no density diffusion); delta-SPH is our default scheme's form
+# PySPH's WCSPH scheme as its example sets it up, and with its delta-SPH terms on
+PYSPH_VARIANTS = {"wcsph": [], "delta-sph": ["--delta-sph"]}
 OUR_VARIANTS = {
     "wcsph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
                     alpha=0.1, diffusion="off"),
@@ -100,15 +102,15 @@ def pysph_available(python: str) -> bool:
     return check.returncode == 0
 
 
-def run_pysph(python: str, dx: float, n_threads: int, workdir: Path,
+def run_pysph(python: str, variant: str, dx: float, n_threads: int, workdir: Path,
               t_final: float, nnps: str) -> dict:
-    result = workdir / f"pysph_dx{dx:g}.json"
+    result = workdir / f"pysph_{variant}_dx{dx:g}.json"
     column = our_column(dx)
     command = [python, str(DRIVER), "--openmp", "--nnps", nnps,
                "--dx", repr(column["dx_used"]), "--columns", str(column["columns"]),
                "--rows", str(column["rows"]), "--hdx", str(H_RATIO), "--tf", str(t_final),
                "--disable-output", "-q", "--result", str(result),
-               "-d", str(workdir / f"pysph_dx{dx:g}_output")]
+               "-d", str(workdir / f"pysph_dx{dx:g}_output")] + PYSPH_VARIANTS[variant]
     env = dict(os.environ, OMP_NUM_THREADS=str(n_threads))
     done = subprocess.run(command, env=env, capture_output=True, text=True, cwd=workdir)
     if done.returncode != 0:
@@ -116,7 +118,7 @@ def run_pysph(python: str, dx: float, n_threads: int, workdir: Path,
     data = json.loads(result.read_text())
     t, x = np.asarray(data["front_t"]), np.asarray(data["front_x"])
     T = t * math.sqrt(2 * GRAVITY / COLUMN_LENGTH)
-    return dict(code="pysph", variant="wcsph", n_fluid=data["n_fluid"],
+    return dict(code="pysph", variant=variant, n_fluid=data["n_fluid"],
                 n_total=data["n_fluid"] + data["n_boundary"], steps=data["steps"],
                 wall_s=data["solve_seconds"], evaluations_per_step=PYSPH_EVALUATIONS_PER_STEP,
                 c0=data["c0"], T=T, Z=x / COLUMN_LENGTH, t_final=data["t_final"])
@@ -183,13 +185,16 @@ def table(summary: list[dict], n_threads: int, t_final: float) -> str:
     for s in summary:
         if s["code"] != "pysph_f":
             continue
-        peer = [p for p in summary if p["code"] == "pysph" and p["dx"] == s["dx"]]
+        # against PySPH's same variant where it ran, else its plain WCSPH
+        peer = sorted((p for p in summary if p["code"] == "pysph" and p["dx"] == s["dx"]),
+                      key=lambda p: p["variant"] != s["variant"])
         if not peer:
             continue
         p = peer[0]
         evaluations = s["fluid_rate_evaluations_per_s"] / p["fluid_rate_evaluations_per_s"]
         steps = s["fluid_particle_steps_per_s"] / p["fluid_particle_steps_per_s"]
-        lines.append(f"  dx = {s['dx']:<5g} {s['variant']:<10s} faster by "
+        lines.append(f"  dx = {s['dx']:<5g} {s['variant']:<10s} vs PySPH {p['variant']:<10s}"
+                     f"faster by "
                      f"{p['wall_s'] / s['wall_s']:5.2f}x, evaluations/s {evaluations:5.2f}x, "
                      f"particle-steps/s {steps:5.2f}x")
     return "\n".join(lines)
@@ -208,7 +213,9 @@ def main(argv=None) -> int:
     parser.add_argument("--t-final", type=float, default=T_FINAL,
                         help="end time [s]; shorter only to try the script out")
     parser.add_argument("--variants", nargs="+", default=list(OUR_VARIANTS),
-                        choices=list(OUR_VARIANTS))
+                        choices=list(OUR_VARIANTS), help="our scheme variants")
+    parser.add_argument("--pysph-variants", nargs="+", default=["wcsph"],
+                        choices=list(PYSPH_VARIANTS), help="PySPH's scheme variants")
     parser.add_argument("--csv", default=str(HERE / "results" / "peer_pysph.csv"))
     args = parser.parse_args(argv)
 
@@ -228,8 +235,9 @@ def main(argv=None) -> int:
             for repeat in range(args.repeat):
                 # alternate the codes within each repeat so that drifts in machine load
                 # hit both
-                runs = [lambda dx=dx: run_pysph(args.pysph_python, dx, args.threads, workdir,
-                                                args.t_final, args.nnps)]
+                runs = [lambda v=v, dx=dx: run_pysph(args.pysph_python, v, dx, args.threads,
+                                                     workdir, args.t_final, args.nnps)
+                        for v in args.pysph_variants]
                 runs += [lambda v=v, dx=dx: run_ours(v, dx, args.t_final)
                          for v in args.variants]
                 for run in runs:
