@@ -15,6 +15,7 @@ benchmarks/README.md for the commands that create it).
 
     python benchmarks/peer_pysph.py [--pysph-python /tmp/pysph_venv/bin/python]
         [--dx 0.04 0.03] [--repeat 3] [--threads 2] [--csv benchmarks/results/peer_pysph.csv]
+        [--pysph-variants wcsph delta-sph]   # PySPH's delta-SPH too (2.3x its WCSPH's time)
 
 Cost on 2 idle cores: a repeat (PySPH and both our variants) takes about 7 s at dx = 0.04,
 15 s at 0.03 and 50 s at 0.02; the defaults take about a minute and a half, and
