@@ -97,10 +97,6 @@ def test_martin_moyce_coarse():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="issue 4, open: the low-passed P1 first exceeds 0.2 "
-                   "late, t* = 2.70 against the experiment's 2.52 at H/dx = 80 (c0 = 10 "
-                   "sqrt(gH)) and 2.71 at H/dx = 40 (c0 = 20 sqrt(gH)): the thin incoming "
-                   "jet gives negative, noisy wall pressure at first contact")
 def test_dam_break_p1_impact_time():
     """Zhou / Buchner set-up at H/dx = 80: P1 at 0.2H first exceeds p* = 0.2 within
     0.1 in t sqrt(g/H) of the Buchner experiment (issue 4)."""
