@@ -5,6 +5,7 @@
     pysph-f cases
     pysph-f plot DIR [--animation]
     pysph-f info DIR
+    pysph-f bench [--quick | --full] [--measure NAME] [--out DIR] [--threads N]
 
 Exit status: 0 done; 2 a bad case or command line (one line on stderr naming the key
 and the reason, before anything runs); 3 the simulation failed (the last good state
@@ -68,6 +69,23 @@ def _parser() -> argparse.ArgumentParser:
 
     info = commands.add_parser("info", help="summarise a run")
     info.add_argument("directory", type=Path)
+
+    bench = commands.add_parser("bench", help="benchmark run time against error over the "
+                                              "scheme variants (CSV, Pareto plots)")
+    preset = bench.add_mutually_exclusive_group()
+    preset.add_argument("--quick", dest="preset", action="store_const", const="quick",
+                        help="the quick preset (a few minutes on 2 cores; the default)")
+    preset.add_argument("--full", dest="preset", action="store_const", const="full",
+                        help="every variant, finer resolutions and the P1 pressure "
+                             "(about an hour on 2 cores)")
+    bench.set_defaults(preset="quick")
+    bench.add_argument("--measure", dest="measures", action="append",
+                       choices=["hydrostatic", "front", "pressure"],
+                       help="only this measure (repeatable)")
+    bench.add_argument("--out", type=Path, default=Path("runs/bench"),
+                       help="output folder (default runs/bench)")
+    bench.add_argument("--threads", type=int, default=1,
+                       help="OpenMP threads per run (default 1)")
     return parser
 
 
@@ -142,6 +160,16 @@ def _command_plot(args) -> int:
     return EXIT_OK
 
 
+def _command_bench(args) -> int:
+    from .bench.sweep import run_preset
+
+    if args.threads < 1:
+        raise CaseError("--threads", f"must be at least 1, got {args.threads}")
+    run_preset(args.preset, args.out, threads=args.threads, measures=args.measures)
+    print(f"results in {args.out}: bench.csv, summary.txt, pareto_*.png")
+    return EXIT_OK
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
@@ -153,6 +181,8 @@ def main(argv: list[str] | None = None) -> int:
             return _command_plot(args)
         elif args.command == "info":
             print(run_report(_run_directory(args.directory)))
+        elif args.command == "bench":
+            return _command_bench(args)
         return EXIT_OK
     except CaseError as error:
         _say(f"error: {error}")

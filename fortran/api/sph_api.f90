@@ -19,7 +19,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     use sph_kernels, only: kernel_support_factor, kernel_is_valid
     use sph_motion, only: motion_t, motion_is_valid
     use sph_probes, only: probe_set_t, probe_kind_is_valid
-    use sph_integrator, only: run_clock_t, run_report_t, advance_to, cell_skin
+    use sph_integrator, only: run_clock_t, run_report_t, advance_to
     implicit none
     integer(c_int), intent(in) :: n
     real(c_double), intent(inout) :: x(n), y(n), u(n), v(n), rho(n), p(n), m(n)
@@ -127,7 +127,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     state%kind = kind
     state%id = id
 
-    call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h + cell_skin(scheme), &
+    call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h, &
                             [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], &
                             [periodic_x /= 0, periodic_y /= 0], cell_status)
     if (cell_status /= 0) return
@@ -268,7 +268,6 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     use sph_particles, only: particle_state_t, allocate_state
     use sph_cell_list, only: cell_list_t, allocate_cell_list
     use sph_kernels, only: kernel_support_factor, kernel_is_valid
-    use sph_integrator, only: cell_skin
     use sph_timing, only: time_pass_set => time_passes
     implicit none
     integer(c_int), intent(in) :: n, kernel, diffusion, n_repeat
@@ -318,7 +317,7 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     state%normal_y = 0
     state%kind = kind
     state%id = [(k, k = 0, n - 1)]
-    call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h + cell_skin(scheme), &
+    call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h, &
                             [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], [.false., .false.], status)
     if (status /= 0) return
     call time_pass_set(state, cells, scheme, n_repeat, bin_seconds, sort_seconds, &

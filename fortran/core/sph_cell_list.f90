@@ -14,7 +14,7 @@ module sph_cell_list
     integer, parameter :: MAX_SEGMENTS = 9
 
     type :: cell_list_t
-        real(wp) :: search_radius = 0.0_wp
+        real(wp) :: search_radius = 0.0_wp        ! smallest cell width allowed
         real(wp) :: box_lo(2) = 0.0_wp, box_hi(2) = 0.0_wp
         logical :: periodic(2) = .false.
         real(wp) :: period(2) = 0.0_wp
@@ -82,16 +82,21 @@ contains
     !> Bin particles and compute the sorting permutation `order`; the caller permutes
     !> its arrays with it. The grid follows the particles' bounding box, so a moving or
     !> growing domain is handled as long as it stays within the allocated box.
+    !> Cells are at least `radius` wide (default: the allocated search radius, which is
+    !> the smallest allowed), so the caller can widen them by a skin for this sort.
     !> status = 1 when the particles do not fit the allocated grid.
-    subroutine sort_into_cells(cells, x, y, status)
+    subroutine sort_into_cells(cells, x, y, status, radius)
         type(cell_list_t), intent(inout) :: cells
         real(wp), intent(in) :: x(:), y(:)
         integer, intent(out) :: status
+        real(wp), intent(in), optional :: radius
         integer :: i, c, n, d, n_total, position
         integer :: cx, cy
-        real(wp) :: lo(2), hi(2)
+        real(wp) :: lo(2), hi(2), width
 
         status = 0
+        width = cells%search_radius
+        if (present(radius)) width = max(radius, cells%search_radius)
         n = size(x)
         lo = huge(1.0_wp)
         hi = -huge(1.0_wp)
@@ -101,13 +106,17 @@ contains
         end do
         do d = 1, 2
             if (cells%periodic(d)) then
-                cells%n_cells(d) = int(cells%period(d) / cells%search_radius)
+                cells%n_cells(d) = int(cells%period(d) / width)
+                if (cells%n_cells(d) < 3) then
+                    status = 1       ! a periodic direction needs three cells
+                    return
+                end if
                 cells%cell_width(d) = cells%period(d) / cells%n_cells(d)
                 cells%origin(d) = cells%box_lo(d)
             else
-                cells%cell_width(d) = cells%search_radius
-                cells%n_cells(d) = int((hi(d) - lo(d)) / cells%search_radius) + 3
-                cells%origin(d) = lo(d) - cells%search_radius
+                cells%cell_width(d) = width
+                cells%n_cells(d) = int((hi(d) - lo(d)) / width) + 3
+                cells%origin(d) = lo(d) - width
             end if
         end do
         n_total = cells%n_cells(1) * cells%n_cells(2)

@@ -36,20 +36,28 @@ module sph_integrator
 
 contains
 
-    !> Extra search radius so that one cell sort per step serves both evaluations:
-    !> between the sort and the corrector's evaluation a particle moves at most
-    !> (dt/2) max|u| < cfl h / 2, so a pair closes in by less than cfl h.
-    pure real(wp) function cell_skin(scheme)
+    !> Extra cell width so that one cell sort per step serves both evaluations. The
+    !> predictor moves a particle by (dt/2) |u^n| and dt <= cfl h / (c0 + max|u^n|), so
+    !> a pair closes in by at most cfl h max|u| / (c0 + max|u|) before the corrector's
+    !> evaluation; bodies follow their law, hence the margin and the floor of 0.05 h.
+    pure real(wp) function cell_skin(scheme, max_speed)
         type(scheme_t), intent(in) :: scheme
-        cell_skin = 1.1_wp * scheme%cfl * scheme%h
+        real(wp), intent(in) :: max_speed
+        cell_skin = max(1.1_wp * scheme%cfl * scheme%h * max_speed / (scheme%c0 + max_speed), &
+                        0.05_wp * scheme%h)
     end function cell_skin
 
-    subroutine sort_particles(state, cells, status)
+    !> Sort into cells of the support radius plus the skin for particles moving at
+    !> up to max_speed.
+    subroutine sort_particles(state, cells, scheme, max_speed, status)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(inout) :: cells
+        type(scheme_t), intent(in) :: scheme
+        real(wp), intent(in) :: max_speed
         integer, intent(out) :: status
         call wrap_periodic(cells, state%x, state%y)
-        call sort_into_cells(cells, state%x, state%y, status)
+        call sort_into_cells(cells, state%x, state%y, status, &
+                             cells%search_radius + cell_skin(scheme, max_speed))
         if (status /= 0) return
         call permute_state(state, cells%order)
     end subroutine sort_particles
@@ -69,7 +77,8 @@ contains
         dt_floor = scheme%dt_collapse_ratio * scheme%cfl * scheme%h / scheme%c0
         do
             call move_bodies(state, motion, clock%t)
-            call sort_particles(state, cells, sort_status)
+            max_speed = fastest_particle(state)
+            call sort_particles(state, cells, scheme, max_speed, sort_status)
             if (sort_status /= 0) then
                 report%status = STATUS_LEFT_DOMAIN
                 return
@@ -92,7 +101,6 @@ contains
             end if
 
             call compute_rates(state, cells, scheme, max_acceleration)
-            max_speed = fastest_particle(state)
             dt = scheme%cfl * scheme%h / (scheme%c0 + max_speed)
             if (max_acceleration > 0.0_wp) &
                 dt = min(dt, scheme%force_cfl * sqrt(scheme%h / max_acceleration))

@@ -10,7 +10,7 @@ module sph_timing
     use sph_particles, only: particle_state_t
     use sph_cell_list, only: cell_list_t, neighbour_segments, sort_into_cells, MAX_SEGMENTS
     use sph_rates, only: compute_rates
-    use sph_integrator, only: sort_particles
+    use sph_integrator, only: sort_particles, cell_skin
     !$ use omp_lib, only: omp_get_wtime
     implicit none
     private
@@ -40,16 +40,18 @@ contains
         real(wp) :: started, max_acceleration
         integer :: k
 
+        ! the cells of a step with every particle at rest
         started = wall_clock()
         do k = 1, n_repeat
-            call sort_into_cells(cells, state%x, state%y, status)
+            call sort_into_cells(cells, state%x, state%y, status, &
+                                 cells%search_radius + cell_skin(scheme, 0.0_wp))
             if (status /= 0) return
         end do
         bin_seconds = (wall_clock() - started) / n_repeat
 
         started = wall_clock()
         do k = 1, n_repeat
-            call sort_particles(state, cells, status)
+            call sort_particles(state, cells, scheme, 0.0_wp, status)
             if (status /= 0) return
         end do
         sort_seconds = (wall_clock() - started) / n_repeat

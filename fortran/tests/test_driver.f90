@@ -11,7 +11,7 @@ program test_driver
     use sph_scheme, only: scheme_t, DIFFUSION_ANTUONO, STATUS_OK
     use sph_motion, only: motion_t
     use sph_probes, only: probe_set_t
-    use sph_integrator, only: run_clock_t, run_report_t, advance_to, cell_skin
+    use sph_integrator, only: run_clock_t, run_report_t, advance_to
     implicit none
 
     integer :: n_failed = 0, n_passed = 0
@@ -200,7 +200,7 @@ contains
         scheme%gravity = 0.0_wp
         scheme%alpha = 0.05_wp
         scheme%diffusion = DIFFUSION_ANTUONO
-        call allocate_cell_list(cells, n, 2.0_wp * scheme%h + cell_skin(scheme), &
+        call allocate_cell_list(cells, n, 2.0_wp * scheme%h, &
                                 [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
         mass0 = sum(state%m)
         momentum0 = [sum(state%m * state%u), sum(state%m * state%v)]

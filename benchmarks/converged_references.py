@@ -1,0 +1,126 @@
+"""Make the converged references of the benchmark's dam-break measures and show
+their convergence (issue 5: numerical error against converged references).
+
+    python benchmarks/converged_references.py front [--resolutions 40 80 160]
+    python benchmarks/converged_references.py pressure [--resolutions 40 80 160] [--from DIR ...]
+
+Runs the default scheme at each resolution (or reads finished `pysph-f run` folders
+given with --from, the same order), prints the difference of each run from the
+finest, and writes the finest run's series to cases/reference/ with a header saying
+how it was made:
+
+- front: Martin & Moyce column, Z = x / a against T = t sqrt(2 g / a) to
+  t sqrt(g/H) = 1.5, every probe sample;
+- pressure: Zhou / Buchner P1 at 0.2 H, p / (rho g H) low-passed over 0.05 in
+  t sqrt(g/H) (centred running mean), every fourth probe sample.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from pysph_f import set_threads, threads
+from pysph_f.bench.measures import (CONVERGED_FRONT, CONVERGED_P1, FRONT_T_END_STAR,
+                                    P1_HEIGHT, PRESSURE_T_END_STAR)
+from pysph_f.io.run_directory import RunDirectory
+from pysph_f.provenance import git_revision
+from pysph_f.reference import cases_dir
+from pysph_f.scenes import DamBreak, MartinMoyce
+from pysph_f.scenes.dam_break import front_error, moving_average
+
+
+def front_series(resolution: int):
+    scene = MartinMoyce(resolution=resolution, t_end_star=FRONT_T_END_STAR)
+    solver = scene.solver()
+    solver.advance_to(scene.default_t_end)
+    return scene.front_series(solver.series.times, solver.series["front"])
+
+
+def pressure_series(resolution: int, run_dir: str | None = None):
+    scene = DamBreak(resolution=resolution, t_end_star=PRESSURE_T_END_STAR,
+                     pressure_probes=(P1_HEIGHT,))
+    if run_dir is None:
+        solver = scene.solver()
+        solver.advance_to(scene.default_t_end)
+        times, pressure = solver.series.times, solver.series[scene.probe_name(P1_HEIGHT)]
+    else:
+        series = RunDirectory(Path(run_dir)).probes()
+        times, pressure = series.times, series[scene.probe_name(P1_HEIGHT)]
+    t_star = times / scene.time_scale
+    p_star = scene.pressure_star(pressure)
+    return t_star, moving_average(t_star, p_star, 0.05)
+
+
+def write_reference(name: str, header: list[str], columns: str, data: np.ndarray) -> Path:
+    path = cases_dir() / "reference" / name
+    with open(path, "w") as f:
+        for line in header:
+            f.write(f"# {line}\n")
+        f.write(columns + "\n")
+        np.savetxt(f, data, delimiter=",", fmt="%.6f")
+    return path
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("measure", choices=["front", "pressure"])
+    parser.add_argument("--resolutions", type=int, nargs="+", default=[40, 80, 160])
+    parser.add_argument("--from", dest="run_dirs", nargs="+", default=None,
+                        help="pressure only: finished `pysph-f run dam-break` folders, "
+                             "one per resolution")
+    parser.add_argument("--threads", type=int, default=threads())
+    args = parser.parse_args(argv)
+    set_threads(args.threads)
+    resolutions = sorted(args.resolutions)
+    stamp = (f"made {datetime.date.today()} by benchmarks/converged_references.py, "
+             f"pysph_f revision {git_revision()}, default scheme")
+    if args.measure == "front":
+        runs = {r: front_series(r) for r in resolutions}
+        T_ref, Z_ref = runs[resolutions[-1]]
+        reference = np.column_stack([T_ref, Z_ref])
+        lines = []
+        for r in resolutions[:-1]:
+            lines.append(f"a/dx = {r // 2}: RMS relative difference from a/dx = "
+                         f"{resolutions[-1] // 2} (Z <= 3.5) {front_error(*runs[r], reference):.4f}")
+        print("\n".join(lines))
+        path = write_reference(CONVERGED_FRONT, [
+            "DATA SET: dam-break front, CONVERGED SPH RUN (pysph_f), Martin & Moyce column",
+            "a = 0.05715 m wide, 2a high, dry bed 10 a, t sqrt(g / 2a) up to "
+            f"{FRONT_T_END_STAR}; front = furthest fluid particle within 2 dx of the bed",
+            f"resolution a/dx = {resolutions[-1] // 2} (H/dx = {resolutions[-1]}); {stamp}",
+            "convergence: " + "; ".join(lines),
+            "Z = x / a, T = t sqrt(2 g / a)"], "T,Z", reference)
+    else:
+        dirs = args.run_dirs or [None] * len(resolutions)
+        if len(dirs) != len(resolutions):
+            parser.error("--from takes one folder per resolution")
+        runs = {r: pressure_series(r, d) for r, d in zip(resolutions, dirs)}
+        t_ref, p_ref = runs[resolutions[-1]]
+        lines = []
+        for r in resolutions[:-1]:
+            t, p = runs[r]
+            inside = (t_ref >= 2.3) & (t_ref <= 6.5)
+            mad = np.mean(np.abs(np.interp(t_ref[inside], t, p) - p_ref[inside]))
+            lines.append(f"H/dx = {r}: mean |p*| difference from H/dx = {resolutions[-1]} "
+                         f"over t* in [2.3, 6.5] {mad:.4f}")
+        print("\n".join(lines))
+        keep = slice(None, None, 4)
+        path = write_reference(CONVERGED_P1, [
+            "DATA SET: dam-break wall pressure, CONVERGED SPH RUN (pysph_f), Zhou / Buchner set-up",
+            "H = 0.6 m column 2H long, tank 5.366H x 3H (closed), P1 at (5.366H, 0.2H),",
+            "p / (rho g H) low-passed by a centred running mean over 0.05 in t sqrt(g/H)",
+            f"resolution H/dx = {resolutions[-1]}; {stamp}",
+            "convergence: " + "; ".join(lines),
+            "t* = t sqrt(g/H), p* = p / (rho g H)"], "t_star,p_star",
+            np.column_stack([t_ref[keep], p_ref[keep]]))
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,118 @@
+"""Validation measures for the benchmark: one run and its error.
+
+Numerical error is measured against exact or converged references, never against
+an experiment (../shared/PEERS.md: the converged inviscid dam-break front runs
+about 10 % ahead of the experiments, so error against them grows as dx shrinks);
+the offset from the experiment is reported beside it.
+
+- ``hydrostatic``: still water, L2 error of p / (rho0 g H) against the exact
+  1 - y / H at the end time (exact reference).
+- ``front``: Martin & Moyce column, RMS relative difference of the front Z = x / a
+  from a converged run (our default scheme at a / dx = 80, the finest of a
+  resolution study whose differences halve or better per doubling) at its samples
+  with Z <= 3.5; offset: the same measure against Koshizuka & Oka (1996).
+- ``pressure``: Zhou / Buchner dam break, P1 at 0.2 H, mean absolute difference of
+  p / (rho g H), low-passed over 0.05 in t sqrt(g/H), over t sqrt(g/H) in [2.3, 6.5]
+  from the converged run's low-passed signal; offset: the same against Buchner's
+  experiment.
+"""
+
+from __future__ import annotations
+
+import resource
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..reference import load_reference
+from ..scenes import DamBreak, HydrostaticTank, MartinMoyce
+from ..scenes.dam_break import front_error, pressure_metrics
+from ..scheme import Scheme
+
+KO_FRONT = "dambreak_front_koshizuka_oka_1996.csv"
+BUCHNER_P1 = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"
+CONVERGED_FRONT = "converged_front_martin_moyce.csv"
+CONVERGED_P1 = "converged_pressure_P1_zhou.csv"
+
+HYDROSTATIC_T_END_STAR = 10.0   # t sqrt(g/H): several acoustic and sloshing periods
+FRONT_T_END_STAR = 1.5          # t sqrt(g/H), H = 2a: the front is past Z = 3.5
+PRESSURE_T_END_STAR = 6.6       # past the end of the [2.3, 6.5] window
+P1_HEIGHT = 0.12                # 0.2 H [m]
+
+
+@dataclass(frozen=True)
+class Measure:
+    """One validation measure: how to build its scene and how to score a run."""
+
+    name: str
+    title: str
+    error_label: str
+    reference: str
+    build: Callable[[int, Scheme], object]
+    score: Callable[[object, object], dict]
+
+
+def _hydrostatic_scene(resolution: int, scheme: Scheme):
+    return HydrostaticTank(resolution=resolution, t_end_star=HYDROSTATIC_T_END_STAR,
+                           scheme=scheme)
+
+
+def _hydrostatic_score(scene, solver) -> dict:
+    return {"error": scene.pressure_error(solver.particles),
+            "experiment_offset": float("nan")}
+
+
+def _front_scene(resolution: int, scheme: Scheme):
+    return MartinMoyce(resolution=resolution, t_end_star=FRONT_T_END_STAR, scheme=scheme)
+
+
+def _front_score(scene, solver) -> dict:
+    T, Z = scene.front_series(solver.series.times, solver.series["front"])
+    return {"error": front_error(T, Z, load_reference(CONVERGED_FRONT)),
+            "experiment_offset": front_error(T, Z, load_reference(KO_FRONT))}
+
+
+def _pressure_scene(resolution: int, scheme: Scheme):
+    return DamBreak(resolution=resolution, t_end_star=PRESSURE_T_END_STAR,
+                    pressure_probes=(P1_HEIGHT,), scheme=scheme)
+
+
+def _pressure_score(scene, solver) -> dict:
+    t_star = solver.series.times / scene.time_scale
+    p_star = scene.pressure_star(solver.series[scene.probe_name(P1_HEIGHT)])
+    converged = pressure_metrics(t_star, p_star, load_reference(CONVERGED_P1))
+    experiment = pressure_metrics(t_star, p_star, load_reference(BUCHNER_P1))
+    return {"error": converged["mean_abs_difference"],
+            "experiment_offset": experiment["mean_abs_difference"],
+            "impact_delay": experiment["impact_delay"]}
+
+
+MEASURES = {
+    "hydrostatic": Measure("hydrostatic", "Hydrostatic tank, t sqrt(g/H) = 10",
+                           "L2 error of p/(rho g H)", "exact: 1 - y/H",
+                           _hydrostatic_scene, _hydrostatic_score),
+    "front": Measure("front", "Dam-break front (Martin & Moyce column)",
+                     "RMS relative error of the front Z", "converged run, a/dx = 80",
+                     _front_scene, _front_score),
+    "pressure": Measure("pressure", "Dam-break P1 pressure at 0.2 H (Zhou / Buchner)",
+                        "mean |p*| difference, t* in [2.3, 6.5]", "converged run, H/dx = 160",
+                        _pressure_scene, _pressure_score),
+}
+
+
+def run_measure(name: str, resolution: int, scheme: Scheme) -> dict:
+    """Run one configuration to the measure's end time; error, cost and memory."""
+    measure = MEASURES[name]
+    scene = measure.build(resolution, scheme)
+    solver = scene.solver()
+    solver.advance_to(scene.default_t_end)
+    stats = solver.stats
+    wall = stats.wall_seconds
+    result = {"n_particles": len(solver.particles), "n_fluid": solver.particles.n_fluid,
+              "steps": stats.steps, "wall_s": wall,
+              "particle_steps_per_s": stats.particle_steps / wall if wall > 0 else float("nan"),
+              # ru_maxrss is in KiB on Linux; one process per run makes it this run's peak
+              "max_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
+    result.update(measure.score(scene, solver))
+    return result

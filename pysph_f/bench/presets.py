@@ -1,0 +1,68 @@
+"""The scheme variants and resolutions that ``pysph-f bench`` sweeps.
+
+Each variant changes one option of the default scheme (Wendland C2, h/dx = 1.5,
+Antuono diffusion with delta = 0.1, alpha = 0.01, no re-initialisation, CFL 0.25),
+so the plots show what each choice buys. The quintic spline runs at h/dx = 1.2:
+its support is 3h, so that h keeps about as many neighbours (support 3.6 dx) as
+Wendland C2 at h/dx = 1.5 (support 3 dx) rather than 2.25 times as many.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..scheme import Scheme
+
+
+@dataclass(frozen=True)
+class Variant:
+    name: str
+    changes: dict = field(default_factory=dict)
+
+    def scheme(self) -> Scheme:
+        return Scheme(**self.changes)
+
+
+DEFAULT = Variant("default")
+VARIANTS = {v.name: v for v in [
+    DEFAULT,
+    Variant("cubic_spline", {"kernel": "cubic_spline"}),
+    Variant("quintic_h1.2", {"kernel": "quintic_spline", "h_ratio": 1.2}),
+    Variant("h1.2", {"h_ratio": 1.2}),
+    Variant("h2.0", {"h_ratio": 2.0}),
+    Variant("molteni", {"diffusion": "molteni"}),
+    Variant("no_diffusion", {"diffusion": "off"}),
+    Variant("reinit_shepard", {"diffusion": "off", "reinit": "shepard"}),
+    Variant("reinit_mls", {"diffusion": "off", "reinit": "mls"}),
+    Variant("cfl0.125", {"cfl": 0.125}),
+    Variant("cfl0.4", {"cfl": 0.4}),
+]}
+
+
+@dataclass(frozen=True)
+class Preset:
+    """Resolutions per measure (H/dx) and the variants run at each."""
+
+    name: str
+    resolutions: dict
+    variants: tuple
+
+    def configurations(self, measures=None):
+        for measure, resolutions in self.resolutions.items():
+            if measures and measure not in measures:
+                continue
+            for variant in self.variants:
+                for resolution in resolutions:
+                    yield measure, VARIANTS[variant], resolution
+
+
+PRESETS = {
+    # a few minutes on 2 cores
+    "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40)},
+                    ("default", "cubic_spline", "h1.2", "no_diffusion", "reinit_shepard",
+                     "cfl0.4")),
+    # about an hour on 2 cores
+    "full": Preset("full", {"hydrostatic": (10, 20, 40), "front": (20, 40, 80),
+                            "pressure": (20, 40)},
+                   tuple(VARIANTS)),
+}

@@ -1,0 +1,100 @@
+"""The benchmark machinery: Pareto front, presets, one measured run, the report.
+The timings themselves belong to `pysph-f bench`, not to these tests."""
+
+import json
+
+import numpy as np
+import pytest
+
+from pysph_f.bench.measures import MEASURES, run_measure
+from pysph_f.bench.pareto import pareto_optimal
+from pysph_f.bench.presets import PRESETS, VARIANTS
+from pysph_f.bench.sweep import COLUMNS, read_rows, summarise, write_report
+from pysph_f.bench.worker import main as worker_main
+from pysph_f.scheme import Scheme
+
+from cli_helpers import pysph_f
+
+
+def test_pareto_front_keeps_only_unbeaten_runs():
+    wall = np.array([1.0, 2.0, 3.0, 2.0, 4.0, np.nan])
+    error = np.array([0.5, 0.2, 0.1, 0.3, 0.1, 0.01])
+    # (2, 0.3) is beaten by (2, 0.2); (4, 0.1) by (3, 0.1); NaN is never optimal
+    assert pareto_optimal(wall, error).tolist() == [True, True, True, False, False, False]
+
+
+def test_every_variant_is_a_valid_scheme_and_differs_from_the_default():
+    for variant in VARIANTS.values():
+        scheme = variant.scheme()
+        assert (scheme == Scheme()) == (variant.name == "default")
+    for preset in PRESETS.values():
+        assert "default" in preset.variants
+        for measure, variant, resolution in preset.configurations():
+            assert measure in MEASURES and resolution > 0
+
+
+def test_hydrostatic_measure_against_the_exact_pressure():
+    """H/dx = 10 and 20 to t sqrt(g/H) = 10: the L2 error of p/(rho g H) against
+    1 - y/H is below 2 % and falls as the resolution doubles."""
+    coarse = run_measure("hydrostatic", 10, Scheme())
+    fine = run_measure("hydrostatic", 20, Scheme())
+    assert coarse["steps"] > 0 and coarse["max_rss_mib"] > 0
+    assert coarse["particle_steps_per_s"] > 0
+    assert 0 < fine["error"] < coarse["error"] < 0.02
+
+
+def test_worker_reports_one_json_line(capsys):
+    worker_main([json.dumps({"measure": "hydrostatic", "resolution": 10,
+                             "scheme": {"kernel": "cubic_spline"}, "threads": 1})])
+    result = json.loads(capsys.readouterr().out.strip())
+    assert result["status"] == "ok" and result["error"] > 0
+    worker_main([json.dumps({"measure": "hydrostatic", "resolution": 10,
+                             "scheme": {"h_ratio": 5.0}, "threads": 1})])
+    assert "h_ratio" in json.loads(capsys.readouterr().out.strip())["status"]
+
+
+def synthetic_rows():
+    rows = []
+    for variant, scale in (("default", 1.0), ("slow", 3.0)):
+        for resolution, error in ((10, 0.04), (20, 0.01)):
+            row = dict.fromkeys(COLUMNS)
+            row.update(measure="hydrostatic", variant=variant, resolution=resolution,
+                       changes="-", status="ok", n_particles=100 * resolution,
+                       n_fluid=80 * resolution, steps=1000, wall_s=scale * resolution,
+                       particle_steps_per_s=1e6, max_rss_mib=90.0, error=error,
+                       experiment_offset=float("nan"), threads=1)
+            rows.append(row)
+    failed = dict.fromkeys(COLUMNS)
+    failed.update(measure="hydrostatic", variant="broken", resolution=10, changes="-",
+                  status="failed: non-finite value", threads=1)
+    return rows + [failed]
+
+
+def test_report_marks_the_pareto_runs_and_draws_the_plot(tmp_path):
+    rows = synthetic_rows()
+    write_report(rows, tmp_path)
+    assert (tmp_path / "pareto_hydrostatic.png").stat().st_size > 10_000
+    text = (tmp_path / "summary.txt").read_text()
+    assert "default scheme Pareto-optimal at H/dx = 10, 20" in text
+    assert "failed: non-finite value" in text
+    slow = [line for line in text.splitlines() if line.strip().startswith("slow")]
+    assert slow and not any("Pareto" in line for line in slow)
+
+
+def test_csv_round_trips(tmp_path):
+    import csv
+    path = tmp_path / "bench.csv"
+    with open(path, "w", newline="") as f:
+        f.write("# header line\n")
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(synthetic_rows())
+    rows = read_rows(path)
+    assert [r["wall_s"] for r in rows[:4]] == [10.0, 20.0, 30.0, 60.0]
+    assert summarise(rows) == summarise(synthetic_rows())
+
+
+def test_bench_command_line_refuses_bad_threads(tmp_path):
+    result = pysph_f("bench", "--threads", "0", "--out", tmp_path / "b", cwd=tmp_path)
+    assert result.returncode == 2 and "--threads" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
