@@ -100,6 +100,10 @@ def main(argv=None) -> int:
         if len(dirs) != len(resolutions):
             parser.error("--from takes one folder per resolution")
         runs = {r: pressure_series(r, d) for r, d in zip(resolutions, dirs)}
+        if dirs[-1] is not None:
+            made = RunDirectory(Path(dirs[-1])).metadata()["git_revision"]
+            stamp = (f"made {datetime.date.today()} by benchmarks/converged_references.py "
+                     f"from a `pysph-f run dam-break` at pysph_f revision {made}, default scheme")
         t_ref, p_ref = runs[resolutions[-1]]
         lines = []
         for r in resolutions[:-1]:
@@ -115,7 +119,7 @@ def main(argv=None) -> int:
             "H = 0.6 m column 2H long, tank 5.366H x 3H (closed), P1 at (5.366H, 0.2H),",
             "p / (rho g H) low-passed by a centred running mean over 0.05 in t sqrt(g/H)",
             f"resolution H/dx = {resolutions[-1]}; {stamp}",
-            "convergence: " + "; ".join(lines),
+            "convergence: " + ("; ".join(lines) or "not shown, no coarser run given"),
             "t* = t sqrt(g/H), p* = p / (rho g H)"], "t_star,p_star",
             np.column_stack([t_ref[keep], p_ref[keep]]))
     print(f"wrote {path}")

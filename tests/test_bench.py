@@ -98,3 +98,16 @@ def test_bench_command_line_refuses_bad_threads(tmp_path):
     result = pysph_f("bench", "--threads", "0", "--out", tmp_path / "b", cwd=tmp_path)
     assert result.returncode == 2 and "--threads" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_converged_references_cover_what_the_measures_read():
+    from pysph_f.bench.measures import CONVERGED_FRONT, CONVERGED_P1
+    from pysph_f.reference import load_reference, reference_header
+
+    front = load_reference(CONVERGED_FRONT)
+    assert front[0, 0] == 0.0 and abs(front[0, 1] - 1.0) < 0.01   # the column's face
+    assert np.all(np.diff(front[:, 1]) >= -1e-3) and front[-1, 1] > 3.5
+    pressure = load_reference(CONVERGED_P1)
+    assert pressure[0, 0] < 2.3 and pressure[-1, 0] > 6.5
+    for name in (CONVERGED_FRONT, CONVERGED_P1):
+        assert "CONVERGED SPH RUN" in reference_header(name)

@@ -1,20 +1,23 @@
 """Validation measures for the benchmark: one run and its error.
 
 Numerical error is measured against exact or converged references, never against
-an experiment (../shared/PEERS.md: the converged inviscid dam-break front runs
-about 10 % ahead of the experiments, so error against them grows as dx shrinks);
-the offset from the experiment is reported beside it.
+an experiment (the converged inviscid dam-break front runs about 10 % ahead of the
+experiments, so the difference from them grows as dx shrinks); the offset from the
+experiment is reported beside it.
 
 - ``hydrostatic``: still water, L2 error of p / (rho0 g H) against the exact
   1 - y / H at the end time (exact reference).
 - ``front``: Martin & Moyce column, RMS relative difference of the front Z = x / a
-  from a converged run (our default scheme at a / dx = 80, the finest of a
-  resolution study whose differences halve or better per doubling) at its samples
-  with Z <= 3.5; offset: the same measure against Koshizuka & Oka (1996).
+  from a converged run (our default scheme at a / dx = 80; the runs at a / dx = 20
+  and 40 differ from it by 4.1 % and 1.4 %) at its samples with Z <= 3.5; offset:
+  the same measure against Koshizuka & Oka (1996).
 - ``pressure``: Zhou / Buchner dam break, P1 at 0.2 H, mean absolute difference of
   p / (rho g H), low-passed over 0.05 in t sqrt(g/H), over t sqrt(g/H) in [2.3, 6.5]
-  from the converged run's low-passed signal; offset: the same against Buchner's
-  experiment.
+  from the finest run we have (H/dx = 80; the run at H/dx = 40 differs from it by
+  0.052, a third of either's offset from the experiment), low-passed the same way;
+  offset: the same against Buchner's experiment.
+
+The references are files in cases/reference made by benchmarks/converged_references.py.
 """
 
 from __future__ import annotations
@@ -22,8 +25,6 @@ from __future__ import annotations
 import resource
 from dataclasses import dataclass
 from typing import Callable
-
-import numpy as np
 
 from ..reference import load_reference
 from ..scenes import DamBreak, HydrostaticTank, MartinMoyce
@@ -96,7 +97,8 @@ MEASURES = {
                      "RMS relative error of the front Z", "converged run, a/dx = 80",
                      _front_scene, _front_score),
     "pressure": Measure("pressure", "Dam-break P1 pressure at 0.2 H (Zhou / Buchner)",
-                        "mean |p*| difference, t* in [2.3, 6.5]", "converged run, H/dx = 160",
+                        "mean |p*| difference, t* in [2.3, 6.5]",
+                        "finest run, H/dx = 80",
                         _pressure_scene, _pressure_score),
 }
 

@@ -34,6 +34,9 @@ def main(argv=None) -> int:
         result = {"status": f"failed: {error}"}
     except CaseError as error:
         result = {"status": f"invalid: {error}"}
+    except FileNotFoundError as error:
+        result = {"status": f"no reference ({error}); make it with "
+                            f"benchmarks/converged_references.py"}
     print(json.dumps({key: _plain(value) for key, value in result.items()}))
     return 0
 
