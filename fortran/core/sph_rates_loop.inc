@@ -101,8 +101,9 @@
                     sum_avy = sum_avy + pair_viscosity * gy
 #endif
 #if DIFFUSION_FORM > 0
-                    ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients]
-                    pair_diffusion = -2.0_wp * (state%rho(j) - rhoi) * (dx * gx + dy * gy) / r2
+                    ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients];
+                    ! (x_j - x_i) . V_j grad W / r^2 = -f since grad W is along x_i - x_j
+                    pair_diffusion = -2.0_wp * (state%rho(j) - rhoi) * f
 #endif
 #if DIFFUSION_FORM == 2
                     pair_diffusion = pair_diffusion &
