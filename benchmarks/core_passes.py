@@ -3,7 +3,9 @@
 For a still-water tank of N fluid particles (with its wall layers), times inside
 Fortran: binning into the cell list (the neighbour rebuild proper), the full cell
 sort (binning plus reordering every particle array), one full rate evaluation of the default
-scheme, and the floor loop (distance and kernel gradient only over the same pairs).
+scheme, and the floor loop (distance and kernel gradient only over the same pairs);
+then a few whole time steps of the same tank (particle-steps per second). Binning is
+timed on particles already in cell order, as every step after the first sees them.
 Reports seconds per particle per pass, the spread of that cost across N, the
 2-thread speed-up, and the rate evaluation as a multiple of the floor.
 
@@ -43,6 +45,15 @@ def time_tank(tank: HydrostaticTank, repeat: int) -> dict:
                 floor_s=floor_s)
 
 
+def time_steps(tank: HydrostaticTank, n_steps: int) -> float:
+    """Seconds per time step of the whole step loop (sort, two rate evaluations,
+    predictor, corrector, checks), over about n_steps steps of the tank."""
+    solver = tank.solver()
+    dt = tank.scheme.cfl * solver.h / tank.c0
+    solver.advance_to(n_steps * dt)
+    return solver.stats.wall_seconds / solver.stats.steps
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=float, nargs="+", default=[1e4, 1e5, 1e6])
@@ -60,14 +71,17 @@ def main(argv=None) -> int:
         for n_threads in args.threads:
             set_threads(n_threads)
             row = time_tank(tank, repeat)
-            row.update(threads=n_threads, repeat=repeat)
+            row.update(threads=n_threads, repeat=repeat,
+                       step_s=time_steps(tank, max(3, repeat // 2)))
             rows.append(row)
             print(f"N={row['n']:>8d} fluid={row['n_fluid']:>8d} threads={n_threads} "
                   f"bin {row['bin_s'] / row['n'] * 1e9:6.1f}  "
                   f"sort {row['sort_s'] / row['n'] * 1e9:6.1f} ns/particle  "
                   f"rates {row['rates_s'] / row['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
                   f"floor {row['floor_s'] / row['n_fluid'] * 1e9:7.1f}  "
-                  f"rates/floor {row['rates_s'] / row['floor_s']:.2f}", flush=True)
+                  f"rates/floor {row['rates_s'] / row['floor_s']:.2f}  "
+                  f"step {row['step_s'] / row['n'] * 1e9:6.0f} ns/particle "
+                  f"({row['n'] / row['step_s'] / 1e6:.2f} M particle-steps/s)", flush=True)
     set_threads(original_threads)
 
     print("\nsummary")
@@ -76,16 +90,20 @@ def main(argv=None) -> int:
         bin_cost = [r["bin_s"] / r["n"] for r in mine]
         sort_cost = [r["sort_s"] / r["n"] for r in mine]
         rate_cost = [r["rates_s"] / r["n_fluid"] for r in mine]
+        step_cost = [r["step_s"] / r["n"] for r in mine]
         print(f"  threads={n_threads}: cost per particle, largest over smallest across N: "
               f"binning {max(bin_cost) / min(bin_cost):.2f}x, "
               f"sort {max(sort_cost) / min(sort_cost):.2f}x,"
-              f" rate cost spread {max(rate_cost) / min(rate_cost):.2f}x")
+              f" rates {max(rate_cost) / min(rate_cost):.2f}x, "
+              f"particle-step {max(step_cost) / min(step_cost):.2f}x")
     for size in sorted({r["n"] for r in rows}):
         by_threads = {r["threads"]: r for r in rows if r["n"] == size}
         if 1 in by_threads and 2 in by_threads:
             speedup = by_threads[1]["rates_s"] / by_threads[2]["rates_s"]
+            step_speedup = by_threads[1]["step_s"] / by_threads[2]["step_s"]
             print(f"  N={size}: rates speed-up 2 threads / 1 thread = {speedup:.2f} "
-                  f"(efficiency {speedup / 2:.0%}); sort speed-up "
+                  f"(efficiency {speedup / 2:.0%}); whole step {step_speedup:.2f} "
+                  f"(efficiency {step_speedup / 2:.0%}); sort speed-up "
                   f"{by_threads[1]['sort_s'] / by_threads[2]['sort_s']:.2f}")
     if args.csv:
         with open(args.csv, "w", newline="") as f:

@@ -82,6 +82,9 @@ OUR_VARIANTS = {
     "wcsph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
                     alpha=0.1, diffusion="off"),
     "delta-sph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH),
+    # the sweep's fastest variant at the default's error (pysph-f bench: CFL 0.4)
+    "wcsph-cfl0.4": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
+                           alpha=0.1, diffusion="off", cfl=0.4),
 }
 
 

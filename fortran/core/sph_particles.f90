@@ -33,6 +33,9 @@ module sph_particles
         real(wp), allocatable :: x_old(:), y_old(:), u_old(:), v_old(:), rho_old(:)
         ! positions (in sorted order) of fluid, of all boundary and of body particles
         integer, allocatable :: fluid_index(:), boundary_index(:), body_index(:)
+        ! fluid_before(k): fluid particles at sorted positions 1 .. k - 1, so that the
+        ! fluid in an index range first..last is fluid_before(last + 1) - fluid_before(first)
+        integer, allocatable :: fluid_before(:)
         ! scratch for permutation
         real(wp), allocatable :: real_scratch(:)
         integer, allocatable :: int_scratch(:)
@@ -55,6 +58,7 @@ contains
         allocate (state%x_old(n), state%y_old(n), state%u_old(n), state%v_old(n))
         allocate (state%rho_old(n))
         allocate (state%fluid_index(n), state%boundary_index(n), state%body_index(n))
+        allocate (state%fluid_before(n + 1))
         allocate (state%real_scratch(n), state%int_scratch(n))
         state%ax = 0.0_wp
         state%ay = 0.0_wp
@@ -121,8 +125,8 @@ contains
         end subroutine permute_int
     end subroutine permute_state
 
-    !> Rebuild the index lists by kind and the fluid mask used to drop fluid-only
-    !> terms without a branch in the pair loop.
+    !> Rebuild the index lists by kind, the fluid mask used to drop fluid-only terms
+    !> without a branch in the pair loop, and the running fluid count.
     subroutine index_particle_kinds(state)
         type(particle_state_t), intent(inout) :: state
         integer :: i
@@ -130,6 +134,7 @@ contains
         state%n_boundary = 0
         state%n_body = 0
         do i = 1, state%n
+            state%fluid_before(i) = state%n_fluid
             if (state%kind(i) == KIND_FLUID) then
                 state%n_fluid = state%n_fluid + 1
                 state%fluid_index(state%n_fluid) = i
@@ -144,6 +149,7 @@ contains
                 end if
             end if
         end do
+        state%fluid_before(state%n + 1) = state%n_fluid
     end subroutine index_particle_kinds
 
 end module sph_particles

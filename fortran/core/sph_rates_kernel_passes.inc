@@ -37,6 +37,8 @@
             call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
                                     shift_x, shift_y)
             do s = 1, n_segments
+                ! dry cells add nothing: a wall far from the water costs no pair work
+                if (state%fluid_before(last(s) + 1) == state%fluid_before(first(s))) cycle
                 sx = state%x(i) - shift_x(s)
                 sy = state%y(i) - shift_y(s)
                 do j = first(s), last(s)

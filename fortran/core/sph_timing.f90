@@ -40,7 +40,10 @@ contains
         real(wp) :: started, max_acceleration
         integer :: k
 
-        ! the cells of a step with every particle at rest
+        ! a step bins particles that the previous step left in cell order, with the
+        ! cells of a step with every particle at rest
+        call sort_particles(state, cells, scheme, 0.0_wp, status)
+        if (status /= 0) return
         started = wall_clock()
         do k = 1, n_repeat
             call sort_into_cells(cells, state%x, state%y, status, &
