@@ -92,7 +92,7 @@ contains
         real(wp), intent(in), optional :: radius
         integer :: i, c, n, d, n_total, position
         integer :: cx, cy
-        real(wp) :: lo(2), hi(2), width
+        real(wp) :: lo(2), hi(2), width, inverse_width(2)
 
         status = 0
         width = cells%search_radius
@@ -101,8 +101,10 @@ contains
         lo = huge(1.0_wp)
         hi = -huge(1.0_wp)
         do i = 1, n
-            lo = min(lo, [x(i), y(i)])
-            hi = max(hi, [x(i), y(i)])
+            lo(1) = min(lo(1), x(i))
+            lo(2) = min(lo(2), y(i))
+            hi(1) = max(hi(1), x(i))
+            hi(2) = max(hi(2), y(i))
         end do
         do d = 1, 2
             if (cells%periodic(d)) then
@@ -125,10 +127,14 @@ contains
             return
         end if
 
+        ! multiply by the inverse width: a division per coordinate dominated the cost; a
+        ! particle within rounding of a cell face may land on either side, which the
+        ! skin (cells wider than the support) makes harmless
+        inverse_width = 1.0_wp / cells%cell_width
         cells%count(1:n_total) = 0
         do i = 1, n
-            cx = min(int((x(i) - cells%origin(1)) / cells%cell_width(1)), cells%n_cells(1) - 1)
-            cy = min(int((y(i) - cells%origin(2)) / cells%cell_width(2)), cells%n_cells(2) - 1)
+            cx = min(int((x(i) - cells%origin(1)) * inverse_width(1)), cells%n_cells(1) - 1)
+            cy = min(int((y(i) - cells%origin(2)) * inverse_width(2)), cells%n_cells(2) - 1)
             c = 1 + cx + cells%n_cells(1) * cy
             cells%unsorted_cell(i) = c
             cells%count(c) = cells%count(c) + 1

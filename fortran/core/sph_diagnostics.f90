@@ -32,7 +32,8 @@ contains
         xs = x
         ys = y
         call wrap_periodic(cells, xs, ys)
-        call sort_into_cells(cells, xs, ys, status)
+        ! a hair wider than the radius: binning may put a particle on a face either side
+        call sort_into_cells(cells, xs, ys, status, radius * (1.0_wp + 1.0e-9_wp))
         if (status /= 0) return
         xs = xs(cells%order)
         ys = ys(cells%order)
@@ -78,7 +79,8 @@ contains
         xs = x
         ys = y
         call wrap_periodic(cells, xs, ys)
-        call sort_into_cells(cells, xs, ys, status)
+        ! a hair wider than the radius: binning may put a particle on a face either side
+        call sort_into_cells(cells, xs, ys, status, radius * (1.0_wp + 1.0e-9_wp))
         if (status /= 0) return
         xs = xs(cells%order)
         ys = ys(cells%order)
