@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import csv
 import math
+import statistics
 import sys
 
 
@@ -31,27 +32,38 @@ def tank_with(n_fluid: int, scheme: Scheme) -> HydrostaticTank:
     return HydrostaticTank(depth=1.0, width=2.0, resolution=resolution, scheme=scheme)
 
 
-def time_tank(tank: HydrostaticTank, repeat: int) -> dict:
+def time_tank(tank: HydrostaticTank, repeat: int, blocks: int = 5) -> dict:
+    """Seconds per call of each pass: the median over `blocks` calls of the core's
+    timer, each averaging `repeat` calls, so that a burst of noise from a neighbour
+    on a shared machine moves one block, not the result."""
     ps = tank.particles()
     lo, hi = tank.domain().lo, tank.domain().hi
     s = tank.scheme
-    bin_s, sort_s, rates_s, floor_s, status = _core.time_passes(
-        ps.x, ps.y, ps.u, ps.v, ps.rho, ps.m, ps.kind, KERNELS[s.kernel], s.h_ratio * tank.dx,
-        tank.c0, s.rho0, s.gamma, -tank.gravity, s.alpha, DIFFUSION_FORMS[s.diffusion],
-        s.delta, s.cfl, lo[0], lo[1], hi[0], hi[1], repeat)
-    if status != 0:
-        raise RuntimeError(f"time_passes failed with status {status}")
+    samples = []
+    for _ in range(blocks):
+        bin_s, sort_s, rates_s, floor_s, status = _core.time_passes(
+            ps.x, ps.y, ps.u, ps.v, ps.rho, ps.m, ps.kind, KERNELS[s.kernel],
+            s.h_ratio * tank.dx, tank.c0, s.rho0, s.gamma, -tank.gravity, s.alpha,
+            DIFFUSION_FORMS[s.diffusion], s.delta, s.cfl, lo[0], lo[1], hi[0], hi[1], repeat)
+        if status != 0:
+            raise RuntimeError(f"time_passes failed with status {status}")
+        samples.append((bin_s, sort_s, rates_s, floor_s))
+    bin_s, sort_s, rates_s, floor_s = (statistics.median(column) for column in zip(*samples))
     return dict(n=len(ps), n_fluid=ps.n_fluid, bin_s=bin_s, sort_s=sort_s, rates_s=rates_s,
                 floor_s=floor_s)
 
 
-def time_steps(tank: HydrostaticTank, n_steps: int) -> float:
+def time_steps(tank: HydrostaticTank, n_steps: int, blocks: int = 3) -> float:
     """Seconds per time step of the whole step loop (sort, two rate evaluations,
-    predictor, corrector, checks), over about n_steps steps of the tank."""
-    solver = tank.solver()
-    dt = tank.scheme.cfl * solver.h / tank.c0
-    solver.advance_to(n_steps * dt)
-    return solver.stats.wall_seconds / solver.stats.steps
+    predictor, corrector, checks): the median over `blocks` runs of about n_steps
+    steps of the tank."""
+    samples = []
+    for _ in range(blocks):
+        solver = tank.solver()
+        dt = tank.scheme.cfl * solver.h / tank.c0
+        solver.advance_to(n_steps * dt)
+        samples.append(solver.stats.wall_seconds / solver.stats.steps)
+    return statistics.median(samples)
 
 
 def main(argv=None) -> int:
@@ -66,8 +78,8 @@ def main(argv=None) -> int:
     original_threads = threads()
     for size in args.sizes:
         tank = tank_with(int(size), scheme)
-        # fewer repeats for big N, same total work
-        repeat = max(2, int(args.repeat * 1e4 / size))
+        # fewer repeats for big N, same total work (split into blocks by time_tank)
+        repeat = max(1, int(args.repeat * 1e4 / size / 5))
         for n_threads in args.threads:
             set_threads(n_threads)
             row = time_tank(tank, repeat)
