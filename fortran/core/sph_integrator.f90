@@ -6,7 +6,7 @@ module sph_integrator
     use sph_kinds, only: wp
     use sph_scheme, only: scheme_t, REINIT_OFF, STATUS_OK, STATUS_NON_FINITE, &
                           STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN
-    use sph_particles, only: particle_state_t, permute_state
+    use sph_particles, only: particle_state_t, permute_state, KIND_WALL
     use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic
     use sph_rates, only: compute_rates, refresh_pressure
     use sph_motion, only: motion_t, move_bodies
@@ -138,22 +138,19 @@ contains
         end do
     end subroutine advance_to
 
-    !> Largest speed among particles that move: fluid and bodies.
+    !> Largest speed among particles that move: fluid and bodies. It reads the kinds,
+    !> not the index lists, because it runs before the sort that rebuilds them (at the
+    !> first step of a call they are not yet built).
     real(wp) function fastest_particle(state) result(max_speed)
         type(particle_state_t), intent(in) :: state
-        integer :: k, i
+        integer :: i
         max_speed = 0.0_wp
-        !$omp parallel do default(none) shared(state) private(k, i) &
+        !$omp parallel do default(none) shared(state) private(i) &
         !$omp reduction(max: max_speed) schedule(static)
-        do k = 1, state%n_fluid
-            i = state%fluid_index(k)
-            max_speed = max(max_speed, state%u(i)**2 + state%v(i)**2)
+        do i = 1, state%n
+            if (state%kind(i) /= KIND_WALL) max_speed = max(max_speed, state%u(i)**2 + state%v(i)**2)
         end do
         !$omp end parallel do
-        do k = 1, state%n_body
-            i = state%body_index(k)
-            max_speed = max(max_speed, state%u(i)**2 + state%v(i)**2)
-        end do
         max_speed = sqrt(max_speed)
     end function fastest_particle
 
