@@ -74,10 +74,10 @@ def _parser() -> argparse.ArgumentParser:
                                               "scheme variants (CSV, Pareto plots)")
     preset = bench.add_mutually_exclusive_group()
     preset.add_argument("--quick", dest="preset", action="store_const", const="quick",
-                        help="the quick preset (a few minutes on 2 cores; the default)")
+                        help="the quick preset (about a minute on 2 cores; the default)")
     preset.add_argument("--full", dest="preset", action="store_const", const="full",
                         help="every variant, finer resolutions and the P1 pressure "
-                             "(about an hour on 2 cores)")
+                             "(about 40 minutes on 2 cores)")
     bench.set_defaults(preset="quick")
     bench.add_argument("--measure", dest="measures", action="append",
                        choices=["hydrostatic", "front", "pressure"],

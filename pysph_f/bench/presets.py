@@ -57,11 +57,11 @@ class Preset:
 
 
 PRESETS = {
-    # a few minutes on 2 cores
+    # about a minute on 2 cores
     "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40)},
                     ("default", "cubic_spline", "h1.2", "no_diffusion", "reinit_shepard",
                      "cfl0.4")),
-    # about an hour on 2 cores
+    # about 40 minutes on 2 cores (one process per run, one thread each)
     "full": Preset("full", {"hydrostatic": (10, 20, 40), "front": (20, 40, 80),
                             "pressure": (20, 40)},
                    tuple(VARIANTS)),
