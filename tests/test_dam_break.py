@@ -109,3 +109,18 @@ def test_dam_break_p1_impact_time():
     reference = load_reference("dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv")
     metrics = pressure_metrics(t_star, p_star, reference)
     assert abs(metrics["impact_delay"]) < 0.1
+
+
+def test_martin_moyce_front_converges_to_the_converged_run():
+    """Numerical error of the front, against our converged run (cases/reference/
+    converged_front_martin_moyce.csv, a/dx = 80, made by benchmarks/converged_references.py):
+    the RMS relative difference in Z (Z <= 3.5) is below 5 % at a/dx = 20 (H/dx = 40) and
+    at most 0.6 times its value at a/dx = 10: the front converges at about first order or
+    better. The difference from the experiments is a separate matter (see above)."""
+    from pysph_f.bench.measures import run_measure
+    from pysph_f.scheme import Scheme
+
+    coarse = run_measure("front", 20, Scheme())["error"]
+    fine = run_measure("front", 40, Scheme())["error"]
+    assert fine < 0.05
+    assert fine < 0.6 * coarse
