@@ -99,7 +99,12 @@ def test_martin_moyce_coarse():
 @pytest.mark.slow
 def test_dam_break_p1_impact_time():
     """Zhou / Buchner set-up at H/dx = 80: P1 at 0.2H first exceeds p* = 0.2 within
-    0.1 in t sqrt(g/H) of the Buchner experiment (issue 4)."""
+    0.1 in t sqrt(g/H) of the Buchner experiment (issue 4).
+
+    Fragile, and known to be: the low-passed signal crosses 0.2 at H/dx = 80 on the
+    positive acoustic spike of the jet's first contact (t* = 2.43); at H/dx = 160 that
+    spike is negative and the crossing comes with the sustained rise, 0.19 late, as
+    at H/dx = 40 (0.20 late)."""
     scene = DamBreak(resolution=80, t_end_star=3.5)
     solver = scene.solver()
     solver.advance_to(scene.default_t_end)

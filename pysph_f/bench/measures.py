@@ -13,9 +13,9 @@ experiment is reported beside it.
   the same measure against Koshizuka & Oka (1996).
 - ``pressure``: Zhou / Buchner dam break, P1 at 0.2 H, mean absolute difference of
   p / (rho g H), low-passed over 0.05 in t sqrt(g/H), over t sqrt(g/H) in [2.3, 6.5]
-  from the finest run we have (H/dx = 80; the run at H/dx = 40 differs from it by
-  0.052, a third of either's offset from the experiment), low-passed the same way;
-  offset: the same against Buchner's experiment.
+  from our finest run (H/dx = 160; the runs at H/dx = 40 and 80 differ from it by
+  0.046 and 0.035, a fifth of their offset from the experiment), low-passed the same
+  way; offset: the same against Buchner's experiment.
 
 The references are files in cases/reference made by benchmarks/converged_references.py.
 """
@@ -98,7 +98,7 @@ MEASURES = {
                      _front_scene, _front_score),
     "pressure": Measure("pressure", "Dam-break P1 pressure at 0.2 H (Zhou / Buchner)",
                         "mean |p*| difference, t* in [2.3, 6.5]",
-                        "finest run, H/dx = 80",
+                        "finest run, H/dx = 160",
                         _pressure_scene, _pressure_score),
 }
 
