@@ -26,24 +26,24 @@ import numpy as np
 
 from pysph_f import set_threads, threads
 from pysph_f.bench.measures import (CONVERGED_FRONT, CONVERGED_P1, FRONT_T_END_STAR,
-                                    P1_HEIGHT, PRESSURE_T_END_STAR)
+                                    MEASURES, P1_HEIGHT)
 from pysph_f.io.run_directory import RunDirectory
 from pysph_f.provenance import git_revision
 from pysph_f.reference import cases_dir
-from pysph_f.scenes import DamBreak, MartinMoyce
+from pysph_f.scheme import Scheme
 from pysph_f.scenes.dam_break import front_error, moving_average
 
 
 def front_series(resolution: int):
-    scene = MartinMoyce(resolution=resolution, t_end_star=FRONT_T_END_STAR)
+    scene = MEASURES["front"].build(resolution, Scheme())
     solver = scene.solver()
     solver.advance_to(scene.default_t_end)
     return scene.front_series(solver.series.times, solver.series["front"])
 
 
 def pressure_series(resolution: int, run_dir: str | None = None):
-    scene = DamBreak(resolution=resolution, t_end_star=PRESSURE_T_END_STAR,
-                     pressure_probes=(P1_HEIGHT,))
+    # the measure's scene gives the scales and the probe name of a finished run too
+    scene = MEASURES["pressure"].build(resolution, Scheme())
     if run_dir is None:
         solver = scene.solver()
         solver.advance_to(scene.default_t_end)

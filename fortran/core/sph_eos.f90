@@ -26,10 +26,6 @@ contains
     elemental real(wp) function tait_density(p, rho0, c0, gamma)
         real(wp), intent(in) :: p, rho0, c0, gamma
         real(wp) :: ratio
-        if (p == 0.0_wp) then          ! dry walls, every evaluation: no pow()
-            tait_density = rho0
-            return
-        end if
         ratio = max(1.0_wp + gamma * p / (rho0 * c0 * c0), 1.0e-6_wp)
         tait_density = rho0 * ratio**(1.0_wp / gamma)
     end function tait_density

@@ -63,13 +63,15 @@
                 normal_rel = rel_u * state%normal_x(i) + rel_v * state%normal_y(i)
                 state%u_viscous(i) = state%u(i) + rel_u - 2.0_wp * normal_rel * state%normal_x(i)
                 state%v_viscous(i) = state%v(i) + rel_v - 2.0_wp * normal_rel * state%normal_y(i)
+                state%rho(i) = tait_density(p_w, scheme%rho0, scheme%c0, scheme%gamma)
             else
+                ! a dry wall (most of a dam-break tank): at rest density, no pow()
                 p_w = 0.0_wp
                 state%u_viscous(i) = state%u(i)
                 state%v_viscous(i) = state%v(i)
+                state%rho(i) = scheme%rho0
             end if
             state%p(i) = p_w
-            state%rho(i) = tait_density(p_w, scheme%rho0, scheme%c0, scheme%gamma)
             state%volume(i) = state%m(i) / state%rho(i)
         end do
         !$omp end parallel do
