@@ -7,7 +7,10 @@ scheme, and the floor loop (distance and kernel gradient only over the same pair
 then a few whole time steps of the same tank (particle-steps per second). Binning is
 timed on particles already in cell order, as every step after the first sees them.
 Reports seconds per particle per pass, the spread of that cost across N, the
-2-thread speed-up, and the rate evaluation as a multiple of the floor.
+2-thread speed-up, and the rate evaluation as a multiple of the floor. The passes are
+timed with the solver's cells (half the search radius wide, a 5 x 5 stencil) and, in
+the same run, with cells one search radius wide (3 x 3, the layout before 2026-12-16),
+so that the gain of the finer cells is measured under the same machine noise.
 
     python benchmarks/core_passes.py [--sizes 1e4 1e5 1e6] [--repeat 20] [--csv FILE]
 """
@@ -32,7 +35,12 @@ def tank_with(n_fluid: int, scheme: Scheme) -> HydrostaticTank:
     return HydrostaticTank(depth=1.0, width=2.0, resolution=resolution, scheme=scheme)
 
 
-def time_tank(tank: HydrostaticTank, repeat: int, blocks: int = 5) -> dict:
+SOLVER_SUBDIVISION = 2     # the core's DEFAULT_SUBDIVISION
+SUBDIVISIONS = (SOLVER_SUBDIVISION, 1)
+
+
+def time_tank(tank: HydrostaticTank, repeat: int, subdivision: int = SOLVER_SUBDIVISION,
+              blocks: int = 5) -> dict:
     """Seconds per call of each pass: the median over `blocks` calls of the core's
     timer, each averaging `repeat` calls, so that a burst of noise from a neighbour
     on a shared machine moves one block, not the result."""
@@ -44,13 +52,24 @@ def time_tank(tank: HydrostaticTank, repeat: int, blocks: int = 5) -> dict:
         bin_s, sort_s, rates_s, floor_s, status = _core.time_passes(
             ps.x, ps.y, ps.u, ps.v, ps.rho, ps.m, ps.kind, KERNELS[s.kernel],
             s.h_ratio * tank.dx, tank.c0, s.rho0, s.gamma, -tank.gravity, s.alpha,
-            DIFFUSION_FORMS[s.diffusion], s.delta, s.cfl, lo[0], lo[1], hi[0], hi[1], repeat)
+            DIFFUSION_FORMS[s.diffusion], s.delta, s.cfl, lo[0], lo[1], hi[0], hi[1],
+            subdivision, repeat)
         if status != 0:
             raise RuntimeError(f"time_passes failed with status {status}")
         samples.append((bin_s, sort_s, rates_s, floor_s))
     bin_s, sort_s, rates_s, floor_s = (statistics.median(column) for column in zip(*samples))
     return dict(n=len(ps), n_fluid=ps.n_fluid, bin_s=bin_s, sort_s=sort_s, rates_s=rates_s,
                 floor_s=floor_s)
+
+
+# the rate evaluation of each scheme form against the same floor: the Antuono form
+# (the default) has a second pair pass, for the renormalised density gradient
+SCHEME_FORMS = {
+    "default (AV + Antuono)": Scheme(),
+    "AV + Molteni": Scheme(diffusion="molteni"),
+    "AV only (as PySPH's WCSPH)": Scheme(alpha=0.1, diffusion="off"),
+    "no AV, no diffusion": Scheme(alpha=0.0, diffusion="off"),
+}
 
 
 def time_steps(tank: HydrostaticTank, n_steps: int, blocks: int = 3) -> float:
@@ -72,6 +91,8 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, default=20)
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--csv", default=None)
+    parser.add_argument("--forms-size", type=float, default=1e5,
+                        help="N of the rates-against-floor table per scheme form (0: skip)")
     args = parser.parse_args(argv)
     scheme = Scheme()
     rows = []
@@ -83,8 +104,11 @@ def main(argv=None) -> int:
         for n_threads in args.threads:
             set_threads(n_threads)
             row = time_tank(tank, repeat)
+            coarse = time_tank(tank, repeat, subdivision=1)
             row.update(threads=n_threads, repeat=repeat,
-                       step_s=time_steps(tank, max(3, repeat // 2)))
+                       step_s=time_steps(tank, max(3, repeat // 2)),
+                       **{f"{key}_3x3": coarse[key]
+                          for key in ("bin_s", "sort_s", "rates_s", "floor_s")})
             rows.append(row)
             print(f"N={row['n']:>8d} fluid={row['n_fluid']:>8d} threads={n_threads} "
                   f"bin {row['bin_s'] / row['n'] * 1e9:6.1f}  "
@@ -94,6 +118,11 @@ def main(argv=None) -> int:
                   f"rates/floor {row['rates_s'] / row['floor_s']:.2f}  "
                   f"step {row['step_s'] / row['n'] * 1e9:6.0f} ns/particle "
                   f"({row['n'] / row['step_s'] / 1e6:.2f} M particle-steps/s)", flush=True)
+            print(f"{'':>34s}3x3 cells: bin {row['bin_s_3x3'] / row['n'] * 1e9:6.1f}  "
+                  f"sort {row['sort_s_3x3'] / row['n'] * 1e9:6.1f} ns/particle  "
+                  f"rates {row['rates_s_3x3'] / row['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
+                  f"floor {row['floor_s_3x3'] / row['n_fluid'] * 1e9:7.1f}  "
+                  f"rates 3x3 / 5x5 {row['rates_s_3x3'] / row['rates_s']:.2f}", flush=True)
     set_threads(original_threads)
 
     print("\nsummary")
@@ -117,6 +146,18 @@ def main(argv=None) -> int:
                   f"(efficiency {speedup / 2:.0%}); whole step {step_speedup:.2f} "
                   f"(efficiency {step_speedup / 2:.0%}); sort speed-up "
                   f"{by_threads[1]['sort_s'] / by_threads[2]['sort_s']:.2f}")
+    if args.forms_size > 0:
+        n_threads = max(args.threads)
+        set_threads(n_threads)
+        print(f"\nrate evaluation against the floor by scheme form, N ~ {args.forms_size:.0e}, "
+              f"{n_threads} thread(s), 5 x 5 cells")
+        for name, form in SCHEME_FORMS.items():
+            timing = time_tank(tank_with(int(args.forms_size), form),
+                               max(1, int(args.repeat * 1e4 / args.forms_size / 5)))
+            print(f"  {name:28s} rates {timing['rates_s'] / timing['n_fluid'] * 1e9:7.1f}  "
+                  f"floor {timing['floor_s'] / timing['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
+                  f"rates/floor {timing['rates_s'] / timing['floor_s']:.2f}", flush=True)
+        set_threads(original_threads)
     if args.csv:
         with open(args.csv, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(rows[0]))

@@ -258,11 +258,12 @@ subroutine kernel_moments(n, kernel, h, x, y, volume, box_lo_x, box_lo_y, box_hi
 end subroutine kernel_moments
 
 ! Time the core's passes on a particle set (benchmarks): seconds per cell sort, per
-! rate evaluation and per floor loop (distance and kernel gradient only).
+! rate evaluation and per floor loop (distance and kernel gradient only), with cells
+! of 1 / subdivision of the search radius (the solver uses the default subdivision).
 subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, gravity_y, &
                        alpha, diffusion, delta, cfl, box_lo_x, box_lo_y, box_hi_x, box_hi_y, &
-                       n_repeat, bin_seconds, sort_seconds, rates_seconds, floor_seconds, &
-                       status)
+                       subdivision, n_repeat, bin_seconds, sort_seconds, rates_seconds, &
+                       floor_seconds, status)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT
     use sph_particles, only: particle_state_t, allocate_state
@@ -270,7 +271,7 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     use sph_kernels, only: kernel_support_factor, kernel_is_valid
     use sph_timing, only: time_pass_set => time_passes
     implicit none
-    integer(c_int), intent(in) :: n, kernel, diffusion, n_repeat
+    integer(c_int), intent(in) :: n, kernel, diffusion, subdivision, n_repeat
     real(c_double), intent(in) :: x(n), y(n), u(n), v(n), rho(n), m(n)
     integer(c_int), intent(in) :: kind(n)
     real(c_double), intent(in) :: h, c0, rho0, gamma, gravity_y, alpha, delta, cfl
@@ -318,7 +319,8 @@ subroutine time_passes(n, x, y, u, v, rho, m, kind, kernel, h, c0, rho0, gamma, 
     state%kind = kind
     state%id = [(k, k = 0, n - 1)]
     call allocate_cell_list(cells, n, kernel_support_factor(kernel) * h, &
-                            [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], [.false., .false.], status)
+                            [box_lo_x, box_lo_y], [box_hi_x, box_hi_y], [.false., .false.], status, &
+                            subdivision)
     if (status /= 0) return
     call time_pass_set(state, cells, scheme, n_repeat, bin_seconds, sort_seconds, &
                        rates_seconds, floor_seconds, checksum, status)

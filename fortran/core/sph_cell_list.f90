@@ -1,7 +1,10 @@
 !> Cell-linked list: particles are binned into square-ish cells no smaller than the
-!> search radius and sorted by cell (counting sort, O(N)), so that each row of three
-!> neighbouring cells is one contiguous index range. Periodic directions wrap, with
-!> a per-segment shift so that the pair loop never tests for periodicity.
+!> search radius divided by the subdivision k and sorted by cell (counting sort, O(N)),
+!> so that each row of the (2k + 1) x (2k + 1) neighbouring cells is one contiguous
+!> index range. With k = 2 the cells a particle searches cover 6.25 r^2 instead of
+!> 9 r^2 (the support disc is 3.14 r^2): fewer candidate pairs fail the distance test.
+!> Periodic directions wrap, with a per-segment shift so that the pair loop never
+!> tests for periodicity.
 module sph_cell_list
     use sph_kinds, only: wp, ip
     implicit none
@@ -9,12 +12,15 @@ module sph_cell_list
 
     public :: cell_list_t, MAX_SEGMENTS
     public :: allocate_cell_list, sort_into_cells, neighbour_segments, cell_of_point
-    public :: wrap_periodic, bounding_box, merge_boxes
+    public :: wrap_periodic, bounding_box, merge_boxes, DEFAULT_SUBDIVISION
 
-    integer, parameter :: MAX_SEGMENTS = 9
+    integer, parameter :: MAX_SUBDIVISION = 2
+    integer, parameter :: DEFAULT_SUBDIVISION = 2
+    integer, parameter :: MAX_SEGMENTS = (2 * MAX_SUBDIVISION + 1)**2
 
     type :: cell_list_t
-        real(wp) :: search_radius = 0.0_wp        ! smallest cell width allowed
+        real(wp) :: search_radius = 0.0_wp        ! smallest reach of the cell stencil
+        integer :: subdivision = 1                ! k: cells are search_radius / k wide
         real(wp) :: box_lo(2) = 0.0_wp, box_hi(2) = 0.0_wp
         logical :: periodic(2) = .false.
         real(wp) :: period(2) = 0.0_wp
@@ -33,34 +39,40 @@ contains
 
     !> Size the list for particles inside [box_lo, box_hi] once, so that sorting
     !> never allocates. Non-periodic directions get one padding cell each side.
+    !> subdivision: k, 1 or 2 (default DEFAULT_SUBDIVISION).
     subroutine allocate_cell_list(cells, n_particles, search_radius, box_lo, box_hi, &
-                                  periodic, status)
+                                  periodic, status, subdivision)
         type(cell_list_t), intent(inout) :: cells
         integer, intent(in) :: n_particles
         real(wp), intent(in) :: search_radius, box_lo(2), box_hi(2)
         logical, intent(in) :: periodic(2)
         integer, intent(out) :: status
-        integer :: d, n_max(2)
+        integer, intent(in), optional :: subdivision
+        integer :: d, n_max(2), k
 
         status = 0
-        if (search_radius <= 0.0_wp .or. any(box_hi <= box_lo)) then
+        k = DEFAULT_SUBDIVISION
+        if (present(subdivision)) k = subdivision
+        if (search_radius <= 0.0_wp .or. any(box_hi <= box_lo) &
+            .or. k < 1 .or. k > MAX_SUBDIVISION) then
             status = 1
             return
         end if
         cells%search_radius = search_radius
+        cells%subdivision = k
         cells%box_lo = box_lo
         cells%box_hi = box_hi
         cells%periodic = periodic
         cells%period = box_hi - box_lo
         do d = 1, 2
             if (periodic(d)) then
-                n_max(d) = int(cells%period(d) / search_radius)
-                if (n_max(d) < 3) then
-                    status = 1       ! a periodic direction needs three cells
+                n_max(d) = int(k * cells%period(d) / search_radius)
+                if (n_max(d) < 2 * k + 1) then
+                    status = 1       ! a periodic direction must hold the whole stencil
                     return
                 end if
             else
-                n_max(d) = int((box_hi(d) - box_lo(d)) / search_radius) + 3
+                n_max(d) = int(k * (box_hi(d) - box_lo(d)) / search_radius) + 3
             end if
         end do
         cells%capacity = n_max(1) * n_max(2)
@@ -82,8 +94,8 @@ contains
     !> Bin particles and compute the sorting permutation `order`; the caller permutes
     !> its arrays with it. The grid follows the particles' bounding box, so a moving or
     !> growing domain is handled as long as it stays within the allocated box.
-    !> Cells are at least `radius` wide (default: the allocated search radius, which is
-    !> the smallest allowed), so the caller can widen them by a skin for this sort.
+    !> The stencil reaches at least `radius` (default: the allocated search radius, which
+    !> is the smallest allowed), so the caller can widen it by a skin for this sort.
     !> A caller that knows the bounding box (the step loop gets it from the passes that
     !> move particles) passes it as extent_lo, extent_hi and saves a pass over x and y;
     !> a particle outside it would land in an edge cell, never outside the grid.
@@ -94,12 +106,14 @@ contains
         integer, intent(out) :: status
         real(wp), intent(in), optional :: radius, extent_lo(2), extent_hi(2)
         integer :: i, c, n, d, n_total, position
-        integer :: cx, cy
+        integer :: cx, cy, k
         real(wp) :: lo(2), hi(2), width, inverse_width(2)
 
         status = 0
+        k = cells%subdivision
         width = cells%search_radius
         if (present(radius)) width = max(radius, cells%search_radius)
+        width = width / k
         n = size(x)
         if (present(extent_lo) .and. present(extent_hi)) then
             lo = extent_lo
@@ -110,8 +124,8 @@ contains
         do d = 1, 2
             if (cells%periodic(d)) then
                 cells%n_cells(d) = int(cells%period(d) / width)
-                if (cells%n_cells(d) < 3) then
-                    status = 1       ! a periodic direction needs three cells
+                if (cells%n_cells(d) < 2 * k + 1) then
+                    status = 1       ! a periodic direction must hold the whole stencil
                     return
                 end if
                 cells%cell_width(d) = cells%period(d) / cells%n_cells(d)
@@ -186,22 +200,24 @@ contains
     end function ieee_finite_pair
 
     !> Index ranges (and coordinate shifts to add to x_j, y_j) that hold every
-    !> particle within the search radius of a particle in `cell`.
+    !> particle within the search radius of a particle in `cell`: one range per row of
+    !> the stencil, split into single cells only where a periodic x-direction wraps.
     pure subroutine neighbour_segments(cells, cell, n_segments, first, last, shift_x, shift_y)
         type(cell_list_t), intent(in) :: cells
         integer, intent(in) :: cell
         integer, intent(out) :: n_segments
         integer, intent(out) :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp), intent(out) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        integer :: nx, ny, cx, cy, row, dy_cell, dx_cell, col
+        integer :: nx, ny, cx, cy, k, row, dy_cell, dx_cell, col
         real(wp) :: sy, sx
 
         nx = cells%n_cells(1)
         ny = cells%n_cells(2)
+        k = cells%subdivision
         cx = mod(cell - 1, nx)
         cy = (cell - 1) / nx
         n_segments = 0
-        do dy_cell = -1, 1
+        do dy_cell = -k, k
             row = cy + dy_cell
             sy = 0.0_wp
             if (row < 0 .or. row >= ny) then
@@ -214,26 +230,23 @@ contains
                     sy = cells%period(2)
                 end if
             end if
-            if (cx >= 1 .and. cx <= nx - 2) then
-                ! three consecutive cells of one row: one contiguous range
+            if (.not. cells%periodic(1) .or. (cx >= k .and. cx <= nx - 1 - k)) then
+                ! consecutive cells of one row, clipped at a closed edge: one range
                 n_segments = n_segments + 1
-                first(n_segments) = cells%cell_start(1 + cx - 1 + nx * row)
-                last(n_segments) = cells%cell_start(1 + cx + 1 + nx * row + 1) - 1
+                first(n_segments) = cells%cell_start(1 + max(cx - k, 0) + nx * row)
+                last(n_segments) = cells%cell_start(1 + min(cx + k, nx - 1) + nx * row + 1) - 1
                 shift_x(n_segments) = 0.0_wp
                 shift_y(n_segments) = sy
             else
-                do dx_cell = -1, 1
+                do dx_cell = -k, k
                     col = cx + dx_cell
                     sx = 0.0_wp
-                    if (col < 0 .or. col >= nx) then
-                        if (.not. cells%periodic(1)) cycle
-                        if (col < 0) then
-                            col = col + nx
-                            sx = -cells%period(1)
-                        else
-                            col = col - nx
-                            sx = cells%period(1)
-                        end if
+                    if (col < 0) then
+                        col = col + nx
+                        sx = -cells%period(1)
+                    else if (col >= nx) then
+                        col = col - nx
+                        sx = cells%period(1)
                     end if
                     n_segments = n_segments + 1
                     first(n_segments) = cells%cell_start(1 + col + nx * row)

@@ -9,127 +9,151 @@
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
-        integer :: k, i, j, s, n_segments
-        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
-        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, h_inv, gradient_norm, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
-        real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij
-        real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
-        real(wp) :: av_coeff, diff_coeff
+
+        ! the fields go in as explicit-shape arrays: read through the derived type, the
+        ! pair loop reloaded every array descriptor per pair (registers run short)
+        call pair_loop(state%n, state%n_fluid, state%fluid_index, state%x, state%y, &
+                       state%u, state%v, state%rho, state%p, state%volume, &
+                       state%u_viscous, state%v_viscous, state%fluid_weight, &
+                       state%grad_rho_x, state%grad_rho_y, state%du, state%dv, state%drho, &
+                       max_acceleration)
+
+    contains
+
+        subroutine pair_loop(n, n_fluid, fluid_index, x, y, u, v, rho, p, volume, &
+                             u_viscous, v_viscous, fluid_weight, grad_rho_x, grad_rho_y, &
+                             du, dv, drho, max_acceleration)
+            integer, intent(in) :: n, n_fluid, fluid_index(n_fluid)
+            real(wp), intent(in) :: x(n), y(n), u(n), v(n), rho(n), p(n), volume(n)
+            real(wp), intent(in) :: u_viscous(n), v_viscous(n), fluid_weight(n)
+            real(wp), intent(in) :: grad_rho_x(n), grad_rho_y(n)
+            real(wp), intent(inout) :: du(n), dv(n), drho(n)
+            real(wp), intent(out) :: max_acceleration
+            integer :: k, i, j, s, n_segments
+            integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+            real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
+            real(wp) :: h, h_inv, gradient_norm, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
+            real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij
+            real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
+            real(wp) :: av_coeff, diff_coeff
 #if WITH_AV
-        real(wp) :: sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous
+            real(wp) :: sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous
 #endif
 #if DIFFUSION_FORM > 0
-        real(wp) :: sum_diffusion, pair_diffusion
+            real(wp) :: sum_diffusion, pair_diffusion
 #endif
 #if DIFFUSION_FORM == 2
-        real(wp) :: grad_x_i, grad_y_i
+            real(wp) :: grad_x_i, grad_y_i
 #endif
 
-        h = scheme%h
-        h_inv = 1.0_wp / h
-        gradient_norm = KERNEL_SIGMA * h_inv**4
-        support2 = (SUPPORT_FACTOR * h)**2
-        av_coeff = scheme%alpha * h * scheme%c0 * scheme%rho0
-        diff_coeff = scheme%delta * h * scheme%c0
-        max_acceleration = 0.0_wp
+            h = scheme%h
+            h_inv = 1.0_wp / h
+            gradient_norm = KERNEL_SIGMA * h_inv**4
+            support2 = (SUPPORT_FACTOR * h)**2
+            av_coeff = scheme%alpha * h * scheme%c0 * scheme%rho0
+            diff_coeff = scheme%delta * h * scheme%c0
+            max_acceleration = 0.0_wp
 
-        !$omp parallel do default(none) schedule(static) &
-        !$omp shared(state, cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
-        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
-        !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
-        !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
+            !$omp parallel do default(none) schedule(static) &
+            !$omp shared(n_fluid, fluid_index, x, y, u, v, rho, p, volume, u_viscous) &
+            !$omp shared(v_viscous, fluid_weight, grad_rho_x, grad_rho_y, du, dv, drho) &
+            !$omp shared(cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
+            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+            !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
+            !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
 #if WITH_AV
-        !$omp private(sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous) &
+            !$omp private(sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous) &
 #endif
 #if DIFFUSION_FORM > 0
-        !$omp private(sum_diffusion, pair_diffusion) &
+            !$omp private(sum_diffusion, pair_diffusion) &
 #endif
 #if DIFFUSION_FORM == 2
-        !$omp private(grad_x_i, grad_y_i) &
+            !$omp private(grad_x_i, grad_y_i) &
 #endif
-        !$omp reduction(max: max_acceleration)
-        do k = 1, state%n_fluid
-            i = state%fluid_index(k)
-            xi = state%x(i)
-            yi = state%y(i)
-            ui = state%u(i)
-            vi = state%v(i)
-            rhoi = state%rho(i)
-            p_i = state%p(i)
-            sum_div = 0.0_wp
-            sum_px = 0.0_wp
-            sum_py = 0.0_wp
+            !$omp reduction(max: max_acceleration)
+            do k = 1, n_fluid
+                i = fluid_index(k)
+                xi = x(i)
+                yi = y(i)
+                ui = u(i)
+                vi = v(i)
+                rhoi = rho(i)
+                p_i = p(i)
+                sum_div = 0.0_wp
+                sum_px = 0.0_wp
+                sum_py = 0.0_wp
 #if WITH_AV
-            sum_avx = 0.0_wp
-            sum_avy = 0.0_wp
-            u_i_viscous = state%u_viscous(i)
-            v_i_viscous = state%v_viscous(i)
+                sum_avx = 0.0_wp
+                sum_avy = 0.0_wp
+                u_i_viscous = u_viscous(i)
+                v_i_viscous = v_viscous(i)
 #endif
 #if DIFFUSION_FORM > 0
-            sum_diffusion = 0.0_wp
+                sum_diffusion = 0.0_wp
 #endif
 #if DIFFUSION_FORM == 2
-            grad_x_i = state%grad_rho_x(i)
-            grad_y_i = state%grad_rho_y(i)
+                grad_x_i = grad_rho_x(i)
+                grad_y_i = grad_rho_y(i)
 #endif
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                sx = xi - shift_x(s)
-                sy = yi - shift_y(s)
-                do j = first(s), last(s)
-                    dx = sx - state%x(j)          ! x_i - x_j
-                    dy = sy - state%y(j)
-                    r2 = dx * dx + dy * dy
-                    if (r2 >= support2 .or. j == i) cycle
-                    f = gradient_norm * KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * state%volume(j)
-                    gx = f * dx                   ! V_j grad_i W_ij
-                    gy = f * dy
-                    du_ij = state%u(j) - ui
-                    dv_ij = state%v(j) - vi
-                    sum_div = sum_div + du_ij * gx + dv_ij * gy
-                    p_ij = state%p(j) + p_i
-                    sum_px = sum_px + p_ij * gx
-                    sum_py = sum_py + p_ij * gy
+                call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
+                                        shift_x, shift_y)
+                do s = 1, n_segments
+                    sx = xi - shift_x(s)
+                    sy = yi - shift_y(s)
+                    do j = first(s), last(s)
+                        dx = sx - x(j)          ! x_i - x_j
+                        dy = sy - y(j)
+                        r2 = dx * dx + dy * dy
+                        if (r2 >= support2 .or. j == i) cycle
+                        f = gradient_norm * KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * volume(j)
+                        gx = f * dx                   ! V_j grad_i W_ij
+                        gy = f * dy
+                        du_ij = u(j) - ui
+                        dv_ij = v(j) - vi
+                        sum_div = sum_div + du_ij * gx + dv_ij * gy
+                        p_ij = p(j) + p_i
+                        sum_px = sum_px + p_ij * gx
+                        sum_py = sum_py + p_ij * gy
 #if WITH_AV
-                    ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2; boundary particles enter with
-                    ! their free-slip mirror velocity (see the boundary pass)
-                    pair_viscosity = -((state%u_viscous(j) - u_i_viscous) * dx &
-                                       + (state%v_viscous(j) - v_i_viscous) * dy) / r2
-                    sum_avx = sum_avx + pair_viscosity * gx
-                    sum_avy = sum_avy + pair_viscosity * gy
+                        ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2; boundary particles enter with
+                        ! their free-slip mirror velocity (see the boundary pass)
+                        pair_viscosity = -((u_viscous(j) - u_i_viscous) * dx &
+                                           + (v_viscous(j) - v_i_viscous) * dy) / r2
+                        sum_avx = sum_avx + pair_viscosity * gx
+                        sum_avy = sum_avy + pair_viscosity * gy
 #endif
 #if DIFFUSION_FORM > 0
-                    ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients];
-                    ! (x_j - x_i) . V_j grad W / r^2 = -f since grad W is along x_i - x_j
-                    pair_diffusion = -2.0_wp * (state%rho(j) - rhoi) * f
+                        ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients];
+                        ! (x_j - x_i) . V_j grad W / r^2 = -f since grad W is along x_i - x_j
+                        pair_diffusion = -2.0_wp * (rho(j) - rhoi) * f
 #endif
 #if DIFFUSION_FORM == 2
-                    pair_diffusion = pair_diffusion &
-                        - ((grad_x_i + state%grad_rho_x(j)) * gx &
-                           + (grad_y_i + state%grad_rho_y(j)) * gy)
+                        pair_diffusion = pair_diffusion &
+                            - ((grad_x_i + grad_rho_x(j)) * gx &
+                               + (grad_y_i + grad_rho_y(j)) * gy)
 #endif
 #if DIFFUSION_FORM > 0
-                    sum_diffusion = sum_diffusion + state%fluid_weight(j) * pair_diffusion
+                        sum_diffusion = sum_diffusion + fluid_weight(j) * pair_diffusion
 #endif
+                    end do
                 end do
-            end do
-            acc_x = -sum_px / rhoi + scheme%gravity(1)
-            acc_y = -sum_py / rhoi + scheme%gravity(2)
+                acc_x = -sum_px / rhoi + scheme%gravity(1)
+                acc_y = -sum_py / rhoi + scheme%gravity(2)
 #if WITH_AV
-            acc_x = acc_x + av_coeff / rhoi * sum_avx
-            acc_y = acc_y + av_coeff / rhoi * sum_avy
+                acc_x = acc_x + av_coeff / rhoi * sum_avx
+                acc_y = acc_y + av_coeff / rhoi * sum_avy
 #endif
-            state%du(i) = acc_x
-            state%dv(i) = acc_y
+                du(i) = acc_x
+                dv(i) = acc_y
 #if DIFFUSION_FORM > 0
-            state%drho(i) = -rhoi * sum_div + diff_coeff * sum_diffusion
+                drho(i) = -rhoi * sum_div + diff_coeff * sum_diffusion
 #else
-            state%drho(i) = -rhoi * sum_div
+                drho(i) = -rhoi * sum_div
 #endif
-            max_acceleration = max(max_acceleration, acc_x * acc_x + acc_y * acc_y)
-        end do
-        !$omp end parallel do
-        max_acceleration = sqrt(max_acceleration)
+                max_acceleration = max(max_acceleration, acc_x * acc_x + acc_y * acc_y)
+            end do
+            !$omp end parallel do
+            max_acceleration = sqrt(max_acceleration)
+        end subroutine pair_loop
+
     end subroutine RATES_NAME
