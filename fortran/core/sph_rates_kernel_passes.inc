@@ -21,7 +21,7 @@
         ! the kernel's normalisation cancels in the ratio
         h_inv = 1.0_wp / scheme%h
         support2 = (SUPPORT_FACTOR * scheme%h)**2
-        !$omp parallel do default(none) schedule(static) &
+        !$omp parallel do default(none) schedule(dynamic, 64) &
         !$omp shared(state, cells, scheme, h_inv, support2) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
         !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w) &
@@ -106,7 +106,7 @@
             h_inv = 1.0_wp / scheme%h
             gradient_norm = KERNEL_SIGMA * h_inv**4
             support2 = (SUPPORT_FACTOR * scheme%h)**2
-            !$omp parallel do default(none) schedule(static) &
+            !$omp parallel do default(none) schedule(dynamic, 64) &
             !$omp shared(n_fluid, fluid_index, x, y, rho, volume, fluid_weight) &
             !$omp shared(grad_rho_x, grad_rho_y, cells, h_inv, gradient_norm, support2) &
             !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &

@@ -54,7 +54,7 @@
             diff_coeff = scheme%delta * h * scheme%c0
             max_acceleration = 0.0_wp
 
-            !$omp parallel do default(none) schedule(static) &
+            !$omp parallel do default(none) schedule(dynamic, 64) &
             !$omp shared(n_fluid, fluid_index, x, y, u, v, rho, p, volume, u_viscous) &
             !$omp shared(v_viscous, fluid_weight, grad_rho_x, grad_rho_y, du, dv, drho) &
             !$omp shared(cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
