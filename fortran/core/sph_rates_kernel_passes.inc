@@ -12,7 +12,7 @@
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
-        integer :: k, i, j, s, n_segments
+        integer :: k, i, j, s, n_segments, segments_cell
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
         real(wp) :: h_inv, support2, sx, sy, dx, dy, r2, w
@@ -21,9 +21,10 @@
         ! the kernel's normalisation cancels in the ratio
         h_inv = 1.0_wp / scheme%h
         support2 = (SUPPORT_FACTOR * scheme%h)**2
+        segments_cell = 0
         !$omp parallel do default(none) schedule(dynamic, 64) &
         !$omp shared(state, cells, scheme, h_inv, support2) &
-        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
         !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w) &
         !$omp private(sum_uw, sum_vw, rel_u, rel_v, normal_rel)
         do k = 1, state%n_boundary
@@ -34,8 +35,12 @@
             sum_ry = 0.0_wp
             sum_uw = 0.0_wp
             sum_vw = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
+            ! particles of one cell are consecutive: their stencil is computed once
+            if (cells%cell_of(i) /= segments_cell) then
+                segments_cell = cells%cell_of(i)
+                call neighbour_segments(cells, segments_cell, n_segments, first, last, &
+                                        shift_x, shift_y)
+            end if
             do s = 1, n_segments
                 ! dry cells add nothing: a wall far from the water costs no pair work
                 if (state%fluid_before(last(s) + 1) == state%fluid_before(first(s))) cycle
@@ -97,7 +102,7 @@
             integer, intent(in) :: n, n_fluid, fluid_index(n_fluid)
             real(wp), intent(in) :: x(n), y(n), rho(n), volume(n), fluid_weight(n)
             real(wp), intent(inout) :: grad_rho_x(n), grad_rho_y(n)
-            integer :: k, i, j, s, n_segments
+            integer :: k, i, j, s, n_segments, segments_cell
             integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
             real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
             real(wp) :: h_inv, gradient_norm, support2, sx, sy, dx, dy, r2, f, rhoi, drho_ij
@@ -106,10 +111,11 @@
             h_inv = 1.0_wp / scheme%h
             gradient_norm = KERNEL_SIGMA * h_inv**4
             support2 = (SUPPORT_FACTOR * scheme%h)**2
+            segments_cell = 0
             !$omp parallel do default(none) schedule(dynamic, 64) &
             !$omp shared(n_fluid, fluid_index, x, y, rho, volume, fluid_weight) &
             !$omp shared(grad_rho_x, grad_rho_y, cells, h_inv, gradient_norm, support2) &
-            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
             !$omp private(sx, sy, dx, dy, r2, f, rhoi, drho_ij, m11, m12, m22, bx, by, det)
             do k = 1, n_fluid
                 i = fluid_index(k)
@@ -119,8 +125,12 @@
                 m22 = 0.0_wp
                 bx = 0.0_wp
                 by = 0.0_wp
-                call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                        shift_x, shift_y)
+                ! particles of one cell are consecutive: their stencil is computed once
+                if (cells%cell_of(i) /= segments_cell) then
+                    segments_cell = cells%cell_of(i)
+                    call neighbour_segments(cells, segments_cell, n_segments, first, last, &
+                                            shift_x, shift_y)
+                end if
                 do s = 1, n_segments
                     sx = x(i) - shift_x(s)
                     sy = y(i) - shift_y(s)

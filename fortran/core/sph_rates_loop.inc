@@ -29,7 +29,7 @@
             real(wp), intent(in) :: grad_rho_x(n), grad_rho_y(n)
             real(wp), intent(inout) :: du(n), dv(n), drho(n)
             real(wp), intent(out) :: max_acceleration
-            integer :: k, i, j, s, n_segments
+            integer :: k, i, j, s, n_segments, segments_cell
             integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
             real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
             real(wp) :: h, h_inv, gradient_norm, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
@@ -54,11 +54,12 @@
             diff_coeff = scheme%delta * h * scheme%c0
             max_acceleration = 0.0_wp
 
+            segments_cell = 0
             !$omp parallel do default(none) schedule(dynamic, 64) &
             !$omp shared(n_fluid, fluid_index, x, y, u, v, rho, p, volume, u_viscous) &
             !$omp shared(v_viscous, fluid_weight, grad_rho_x, grad_rho_y, du, dv, drho) &
             !$omp shared(cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
-            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
             !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
             !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
 #if WITH_AV
@@ -95,8 +96,12 @@
                 grad_x_i = grad_rho_x(i)
                 grad_y_i = grad_rho_y(i)
 #endif
-                call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                        shift_x, shift_y)
+                ! particles of one cell are consecutive: their stencil is computed once
+                if (cells%cell_of(i) /= segments_cell) then
+                    segments_cell = cells%cell_of(i)
+                    call neighbour_segments(cells, segments_cell, n_segments, first, last, &
+                                            shift_x, shift_y)
+                end if
                 do s = 1, n_segments
                     sx = xi - shift_x(s)
                     sy = yi - shift_y(s)

@@ -77,13 +77,13 @@ contains
         floor_seconds = (wall_clock() - started) / n_repeat
     end subroutine time_passes
 
-    !> The same pair loop as the rates (fluid particles, cell segments, support test),
-    !> doing only r and grad W. Wendland C2 inline, as the rates' default variant.
+    !> The same pair loop as the rates (fluid particles, cell segments, support test,
+    !> schedule), doing only r and grad W. Wendland C2 inline, as the rates' default.
     real(wp) function floor_pass(state, cells, scheme) result(total)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
-        integer :: k, i, j, s, n_segments
+        integer :: k, i, j, s, n_segments, segments_cell
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
         real(wp) :: h, support2, sx, sy, dx, dy, r2, f, gx, gy, t, norm
@@ -93,16 +93,21 @@ contains
         support2 = (kernel_support_factor(scheme%kernel) * h)**2
         norm = -35.0_wp / (4.0_wp * pi * h**4)
         total = 0.0_wp
-        !$omp parallel do default(none) schedule(static) &
+        segments_cell = 0
+        !$omp parallel do default(none) schedule(dynamic, 64) &
         !$omp shared(state, cells, h, support2, norm) &
-        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
         !$omp private(sx, sy, dx, dy, r2, f, gx, gy, t) reduction(+: total)
         do k = 1, state%n_fluid
             i = state%fluid_index(k)
             gx = 0.0_wp
             gy = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
+            ! particles of one cell are consecutive: their stencil is computed once
+            if (cells%cell_of(i) /= segments_cell) then
+                segments_cell = cells%cell_of(i)
+                call neighbour_segments(cells, segments_cell, n_segments, first, last, &
+                                        shift_x, shift_y)
+            end if
             do s = 1, n_segments
                 sx = state%x(i) - shift_x(s)
                 sy = state%y(i) - shift_y(s)
