@@ -92,9 +92,14 @@ OUR_VARIANTS = {
     "wcsph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
                     alpha=0.1, diffusion="off"),
     "delta-sph": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH),
-    # the sweep's fastest variant at the default's error (pysph-f bench: CFL 0.4)
+    # the sweep's fastest variants at the default's front error (pysph-f bench: CFL 0.4
+    # leaves the front error as it is; Molteni diffusion needs no second pair pass)
     "wcsph-cfl0.4": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
                            alpha=0.1, diffusion="off", cfl=0.4),
+    "delta-sph-cfl0.4": Scheme(kernel="wendland_c2", h_ratio=H_RATIO,
+                               c_factor=C_FACTOR_LIKE_PYSPH, cfl=0.4),
+    "molteni-cfl0.4": Scheme(kernel="wendland_c2", h_ratio=H_RATIO, c_factor=C_FACTOR_LIKE_PYSPH,
+                             diffusion="molteni", cfl=0.4),
 }
 
 

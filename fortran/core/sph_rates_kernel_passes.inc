@@ -24,7 +24,8 @@
         segments_cell = 0
         !$omp parallel do default(none) schedule(dynamic, 64) &
         !$omp shared(state, cells, scheme, h_inv, support2) &
-        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp firstprivate(segments_cell) &
         !$omp private(sx, sy, dx, dy, r2, w, sum_w, sum_pw, sum_rx, sum_ry, p_w) &
         !$omp private(sum_uw, sum_vw, rel_u, rel_v, normal_rel)
         do k = 1, state%n_boundary
@@ -89,79 +90,64 @@
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
+        integer :: k, i, j, s, n_segments, segments_cell
+        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
+        real(wp) :: h_inv, gradient_norm, support2, sx, sy, dx, dy, r2, f, rhoi, drho_ij
+        real(wp) :: m11, m12, m22, bx, by, det
 
-        ! explicit-shape arrays, as in the fused rate loop
-        call gradient_loop(state%n, state%n_fluid, state%fluid_index, state%x, state%y, &
-                           state%rho, state%volume, state%fluid_weight, state%grad_rho_x, &
-                           state%grad_rho_y)
-
-    contains
-
-        subroutine gradient_loop(n, n_fluid, fluid_index, x, y, rho, volume, fluid_weight, &
-                                 grad_rho_x, grad_rho_y)
-            integer, intent(in) :: n, n_fluid, fluid_index(n_fluid)
-            real(wp), intent(in) :: x(n), y(n), rho(n), volume(n), fluid_weight(n)
-            real(wp), intent(inout) :: grad_rho_x(n), grad_rho_y(n)
-            integer :: k, i, j, s, n_segments, segments_cell
-            integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
-            real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-            real(wp) :: h_inv, gradient_norm, support2, sx, sy, dx, dy, r2, f, rhoi, drho_ij
-            real(wp) :: m11, m12, m22, bx, by, det
-
-            h_inv = 1.0_wp / scheme%h
-            gradient_norm = KERNEL_SIGMA * h_inv**4
-            support2 = (SUPPORT_FACTOR * scheme%h)**2
-            segments_cell = 0
-            !$omp parallel do default(none) schedule(dynamic, 64) &
-            !$omp shared(n_fluid, fluid_index, x, y, rho, volume, fluid_weight) &
-            !$omp shared(grad_rho_x, grad_rho_y, cells, h_inv, gradient_norm, support2) &
-            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
-            !$omp private(sx, sy, dx, dy, r2, f, rhoi, drho_ij, m11, m12, m22, bx, by, det)
-            do k = 1, n_fluid
-                i = fluid_index(k)
-                rhoi = rho(i)
-                m11 = 0.0_wp
-                m12 = 0.0_wp
-                m22 = 0.0_wp
-                bx = 0.0_wp
-                by = 0.0_wp
-                ! particles of one cell are consecutive: their stencil is computed once
-                if (cells%cell_of(i) /= segments_cell) then
-                    segments_cell = cells%cell_of(i)
-                    call neighbour_segments(cells, segments_cell, n_segments, first, last, &
-                                            shift_x, shift_y)
-                end if
-                do s = 1, n_segments
-                    sx = x(i) - shift_x(s)
-                    sy = y(i) - shift_y(s)
-                    do j = first(s), last(s)
-                        dx = sx - x(j)
-                        dy = sy - y(j)
-                        r2 = dx * dx + dy * dy
-                        if (r2 >= support2 .or. j == i) cycle
-                        f = KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * volume(j) * fluid_weight(j)
-                        ! grad W = f (dx, dy), x_j - x_i = -(dx, dy); M is symmetric
-                        m11 = m11 - f * dx * dx
-                        m12 = m12 - f * dx * dy
-                        m22 = m22 - f * dy * dy
-                        drho_ij = rho(j) - rhoi
-                        bx = bx + drho_ij * f * dx
-                        by = by + drho_ij * f * dy
-                    end do
+        h_inv = 1.0_wp / scheme%h
+        gradient_norm = KERNEL_SIGMA * h_inv**4
+        support2 = (SUPPORT_FACTOR * scheme%h)**2
+        segments_cell = 0
+        !$omp parallel do default(none) schedule(dynamic, 64) &
+        !$omp shared(state, cells, scheme, h_inv, gradient_norm, support2) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp firstprivate(segments_cell) &
+        !$omp private(sx, sy, dx, dy, r2, f, rhoi, drho_ij, m11, m12, m22, bx, by, det)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            rhoi = state%rho(i)
+            m11 = 0.0_wp
+            m12 = 0.0_wp
+            m22 = 0.0_wp
+            bx = 0.0_wp
+            by = 0.0_wp
+            if (cells%cell_of(i) /= segments_cell) then
+                segments_cell = cells%cell_of(i)
+                call neighbour_segments(cells, segments_cell, n_segments, first, last, &
+                                        shift_x, shift_y)
+            end if
+            do s = 1, n_segments
+                sx = state%x(i) - shift_x(s)
+                sy = state%y(i) - shift_y(s)
+                do j = first(s), last(s)
+                    dx = sx - state%x(j)
+                    dy = sy - state%y(j)
+                    r2 = dx * dx + dy * dy
+                    if (r2 >= support2 .or. j == i) cycle
+                    f = KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * state%volume(j) &
+                        * state%fluid_weight(j)
+                    ! grad W = f (dx, dy), x_j - x_i = -(dx, dy); M is symmetric
+                    m11 = m11 - f * dx * dx
+                    m12 = m12 - f * dx * dy
+                    m22 = m22 - f * dy * dy
+                    drho_ij = state%rho(j) - rhoi
+                    bx = bx + drho_ij * f * dx
+                    by = by + drho_ij * f * dy
                 end do
-                ! f above lacks gradient_norm; it cancels in M^-1 b but not in det
-                det = (m11 * m22 - m12 * m12) * gradient_norm**2
-                if (abs(det) > 1.0e-2_wp) then
-                    grad_rho_x(i) = (m22 * bx - m12 * by) / (m11 * m22 - m12 * m12)
-                    grad_rho_y(i) = (-m12 * bx + m11 * by) / (m11 * m22 - m12 * m12)
-                else
-                    grad_rho_x(i) = 0.0_wp
-                    grad_rho_y(i) = 0.0_wp
-                end if
             end do
-            !$omp end parallel do
-        end subroutine gradient_loop
-
+            ! f above lacks gradient_norm; it cancels in M^-1 b but not in det
+            det = (m11 * m22 - m12 * m12) * gradient_norm**2
+            if (abs(det) > 1.0e-2_wp) then
+                state%grad_rho_x(i) = (m22 * bx - m12 * by) / (m11 * m22 - m12 * m12)
+                state%grad_rho_y(i) = (-m12 * bx + m11 * by) / (m11 * m22 - m12 * m12)
+            else
+                state%grad_rho_x(i) = 0.0_wp
+                state%grad_rho_y(i) = 0.0_wp
+            end if
+        end do
+        !$omp end parallel do
     end subroutine GRADIENT_NAME
 
     subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration)

@@ -59,7 +59,8 @@
             !$omp shared(n_fluid, fluid_index, x, y, u, v, rho, p, volume, u_viscous) &
             !$omp shared(v_viscous, fluid_weight, grad_rho_x, grad_rho_y, du, dv, drho) &
             !$omp shared(cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
-            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
+            !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+            !$omp firstprivate(segments_cell) &
             !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
             !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
 #if WITH_AV

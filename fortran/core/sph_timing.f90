@@ -96,7 +96,8 @@ contains
         segments_cell = 0
         !$omp parallel do default(none) schedule(dynamic, 64) &
         !$omp shared(state, cells, h, support2, norm) &
-        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) firstprivate(segments_cell) &
+        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
+        !$omp firstprivate(segments_cell) &
         !$omp private(sx, sy, dx, dy, r2, f, gx, gy, t) reduction(+: total)
         do k = 1, state%n_fluid
             i = state%fluid_index(k)
