@@ -5,7 +5,7 @@
     pysph-f cases
     pysph-f plot DIR [--animation]
     pysph-f info DIR
-    pysph-f bench [--quick | --full] [--measure NAME] [--out DIR] [--threads N]
+    pysph-f bench [--quick | --full] [--measure NAME] [--variant NAME] [--out DIR] [--threads N]
 
 Exit status: 0 done; 2 a bad case or command line (one line on stderr naming the key
 and the reason, before anything runs); 3 the simulation failed (the last good state
@@ -82,6 +82,9 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--measure", dest="measures", action="append",
                        choices=["hydrostatic", "front", "pressure"],
                        help="only this measure (repeatable)")
+    bench.add_argument("--variant", dest="variants", action="append",
+                       help="only this scheme variant of the preset (repeatable; names in "
+                            "pysph_f/bench/presets.py)")
     bench.add_argument("--out", type=Path, default=Path("runs/bench"),
                        help="output folder (default runs/bench)")
     bench.add_argument("--threads", type=int, default=1,
@@ -163,9 +166,17 @@ def _command_plot(args) -> int:
 def _command_bench(args) -> int:
     from .bench.sweep import run_preset
 
+    from .bench.presets import PRESETS
+
     if args.threads < 1:
         raise CaseError("--threads", f"must be at least 1, got {args.threads}")
-    run_preset(args.preset, args.out, threads=args.threads, measures=args.measures)
+    known = PRESETS[args.preset].variants
+    for name in args.variants or ():
+        if name not in known:
+            raise CaseError("--variant", f"{name!r} is not a variant of the {args.preset} "
+                                         f"preset ({', '.join(known)})")
+    run_preset(args.preset, args.out, threads=args.threads, measures=args.measures,
+               variants=args.variants)
     print(f"results in {args.out}: bench.csv, summary.txt, pareto_*.png")
     return EXIT_OK
 

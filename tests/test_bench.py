@@ -33,6 +33,17 @@ def test_every_variant_is_a_valid_scheme_and_differs_from_the_default():
             assert measure in MEASURES and resolution > 0
 
 
+def test_a_sweep_can_be_limited_to_named_variants(tmp_path):
+    chosen = {v.name for _, v, _ in PRESETS["full"].configurations(
+        ["front"], ["default", "molteni_cfl0.4"])}
+    assert chosen == {"default", "molteni_cfl0.4"}
+    result = pysph_f("bench", "--quick", "--variant", "molteni_cfl0.4", "--out", "b",
+                     cwd=tmp_path)
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+    assert "--variant" in result.stderr and "quick" in result.stderr
+    assert not (tmp_path / "b").exists()
+
+
 def test_hydrostatic_measure_against_the_exact_pressure():
     """H/dx = 10 and 20 to t sqrt(g/H) = 10: the L2 error of p/(rho g H) against
     1 - y/H is below 2 % and falls as the resolution doubles."""

@@ -2,7 +2,8 @@
 
 Each variant changes one option of the default scheme (Wendland C2, h/dx = 1.5,
 Antuono diffusion with delta = 0.1, alpha = 0.01, no re-initialisation, CFL 0.25),
-so the plots show what each choice buys. The quintic spline runs at h/dx = 1.2:
+so the plots show what each choice buys; one more combines the two cheapest choices
+that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4). The quintic spline runs at h/dx = 1.2:
 its support is 3h, so that h keeps about as many neighbours (support 3.6 dx) as
 Wendland C2 at h/dx = 1.5 (support 3 dx) rather than 2.25 times as many.
 """
@@ -36,6 +37,7 @@ VARIANTS = {v.name: v for v in [
     Variant("reinit_mls", {"diffusion": "off", "reinit": "mls"}),
     Variant("cfl0.125", {"cfl": 0.125}),
     Variant("cfl0.4", {"cfl": 0.4}),
+    Variant("molteni_cfl0.4", {"diffusion": "molteni", "cfl": 0.4}),
 ]}
 
 
@@ -47,11 +49,13 @@ class Preset:
     resolutions: dict
     variants: tuple
 
-    def configurations(self, measures=None):
+    def configurations(self, measures=None, variants=None):
         for measure, resolutions in self.resolutions.items():
             if measures and measure not in measures:
                 continue
             for variant in self.variants:
+                if variants and variant not in variants:
+                    continue
                 for resolution in resolutions:
                     yield measure, VARIANTS[variant], resolution
 

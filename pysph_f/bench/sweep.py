@@ -101,11 +101,11 @@ def summarise(rows: list[dict]) -> str:
 
 
 def run_preset(preset_name: str, out_dir, threads: int = 1, measures=None,
-               say=print) -> list[dict]:
+               variants=None, say=print) -> list[dict]:
     preset = PRESETS[preset_name]
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    configurations = list(preset.configurations(measures))
+    configurations = list(preset.configurations(measures, variants))
     csv_path = out / "bench.csv"
     info = provenance()
     rows = []
