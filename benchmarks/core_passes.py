@@ -62,13 +62,14 @@ def time_tank(tank: HydrostaticTank, repeat: int, subdivision: int = SOLVER_SUBD
                 floor_s=floor_s)
 
 
-# the rate evaluation of each scheme form against the same floor: the Antuono form
-# (the default) has a second pair pass, for the renormalised density gradient
+# the rate evaluation of each scheme form against the same floor, with the number of
+# pair passes over the fluid it needs: the Antuono form (the default) needs the
+# renormalised density gradient of every neighbour before its main pass
 SCHEME_FORMS = {
-    "default (AV + Antuono)": Scheme(),
-    "AV + Molteni": Scheme(diffusion="molteni"),
-    "AV only (as PySPH's WCSPH)": Scheme(alpha=0.1, diffusion="off"),
-    "no AV, no diffusion": Scheme(alpha=0.0, diffusion="off"),
+    "default (AV + Antuono)": (Scheme(), 2),
+    "AV + Molteni": (Scheme(diffusion="molteni"), 1),
+    "AV only (as PySPH's WCSPH)": (Scheme(alpha=0.1, diffusion="off"), 1),
+    "no AV, no diffusion": (Scheme(alpha=0.0, diffusion="off"), 1),
 }
 
 
@@ -151,12 +152,14 @@ def main(argv=None) -> int:
         set_threads(n_threads)
         print(f"\nrate evaluation against the floor by scheme form, N ~ {args.forms_size:.0e}, "
               f"{n_threads} thread(s), 5 x 5 cells")
-        for name, form in SCHEME_FORMS.items():
+        for name, (form, pair_passes) in SCHEME_FORMS.items():
             timing = time_tank(tank_with(int(args.forms_size), form),
                                max(1, int(args.repeat * 1e4 / args.forms_size / 5)))
+            ratio = timing["rates_s"] / timing["floor_s"]
             print(f"  {name:28s} rates {timing['rates_s'] / timing['n_fluid'] * 1e9:7.1f}  "
                   f"floor {timing['floor_s'] / timing['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
-                  f"rates/floor {timing['rates_s'] / timing['floor_s']:.2f}", flush=True)
+                  f"rates/floor {ratio:.2f}  fluid pair passes {pair_passes}: "
+                  f"{ratio / pair_passes:.2f} per pass", flush=True)
         set_threads(original_threads)
     if args.csv:
         with open(args.csv, "w", newline="") as f:
