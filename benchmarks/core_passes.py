@@ -73,17 +73,22 @@ SCHEME_FORMS = {
 }
 
 
-def time_steps(tank: HydrostaticTank, n_steps: int, blocks: int = 3) -> float:
+def time_steps(tank: HydrostaticTank, n_steps: int, blocks: int = 3) -> dict:
     """Seconds per time step of the whole step loop (sort, two rate evaluations,
-    predictor, corrector, checks): the median over `blocks` runs of about n_steps
-    steps of the tank."""
+    predictor, corrector, checks), and per sort of its binning and of the whole sort
+    as timed inside the loop: the medians over `blocks` runs of about n_steps steps of
+    the tank. A call to advance_to sorts once per step and once more before it returns."""
     samples = []
     for _ in range(blocks):
         solver = tank.solver()
         dt = tank.scheme.cfl * solver.h / tank.c0
         solver.advance_to(n_steps * dt)
-        samples.append(solver.stats.wall_seconds / solver.stats.steps)
-    return statistics.median(samples)
+        stats = solver.stats
+        sorts = stats.steps + 1
+        samples.append((stats.wall_seconds / stats.steps, stats.binning_seconds / sorts,
+                        stats.sort_seconds / sorts))
+    step_s, binning_s, sort_s = (statistics.median(column) for column in zip(*samples))
+    return dict(step_s=step_s, loop_bin_s=binning_s, loop_sort_s=sort_s)
 
 
 def main(argv=None) -> int:
@@ -106,8 +111,7 @@ def main(argv=None) -> int:
             set_threads(n_threads)
             row = time_tank(tank, repeat)
             coarse = time_tank(tank, repeat, subdivision=1)
-            row.update(threads=n_threads, repeat=repeat,
-                       step_s=time_steps(tank, max(3, repeat // 2)),
+            row.update(threads=n_threads, repeat=repeat, **time_steps(tank, max(10, repeat // 2)),
                        **{f"{key}_3x3": coarse[key]
                           for key in ("bin_s", "sort_s", "rates_s", "floor_s")})
             rows.append(row)
@@ -119,6 +123,8 @@ def main(argv=None) -> int:
                   f"rates/floor {row['rates_s'] / row['floor_s']:.2f}  "
                   f"step {row['step_s'] / row['n'] * 1e9:6.0f} ns/particle "
                   f"({row['n'] / row['step_s'] / 1e6:.2f} M particle-steps/s)", flush=True)
+            print(f"{'':>34s}in the step loop: bin {row['loop_bin_s'] / row['n'] * 1e9:6.1f}  "
+                  f"sort {row['loop_sort_s'] / row['n'] * 1e9:6.1f} ns/particle", flush=True)
             print(f"{'':>34s}3x3 cells: bin {row['bin_s_3x3'] / row['n'] * 1e9:6.1f}  "
                   f"sort {row['sort_s_3x3'] / row['n'] * 1e9:6.1f} ns/particle  "
                   f"rates {row['rates_s_3x3'] / row['n_fluid'] * 1e9:7.1f} ns/fluid particle  "
@@ -133,11 +139,15 @@ def main(argv=None) -> int:
         sort_cost = [r["sort_s"] / r["n"] for r in mine]
         rate_cost = [r["rates_s"] / r["n_fluid"] for r in mine]
         step_cost = [r["step_s"] / r["n"] for r in mine]
+        loop_bin_cost = [r["loop_bin_s"] / r["n"] for r in mine]
+        loop_sort_cost = [r["loop_sort_s"] / r["n"] for r in mine]
         print(f"  threads={n_threads}: cost per particle, largest over smallest across N: "
               f"binning {max(bin_cost) / min(bin_cost):.2f}x, "
               f"sort {max(sort_cost) / min(sort_cost):.2f}x,"
               f" rates {max(rate_cost) / min(rate_cost):.2f}x, "
-              f"particle-step {max(step_cost) / min(step_cost):.2f}x")
+              f"particle-step {max(step_cost) / min(step_cost):.2f}x; in the step loop: "
+              f"binning {max(loop_bin_cost) / min(loop_bin_cost):.2f}x, "
+              f"sort {max(loop_sort_cost) / min(loop_sort_cost):.2f}x")
     for size in sorted({r["n"] for r in rows}):
         by_threads = {r["threads"]: r for r in rows if r["n"] == size}
         if 1 in by_threads and 2 in by_threads:

@@ -44,6 +44,10 @@ class StepStats:
     dt_sum: float = 0.0
     wall_seconds: float = 0.0
     particle_steps: int = 0
+    # of wall_seconds: the neighbour rebuild, timed inside the step loop (binning into
+    # cells, and the whole sort: binning plus reordering every array)
+    binning_seconds: float = 0.0
+    sort_seconds: float = 0.0
 
     @property
     def dt_mean(self) -> float:
@@ -148,7 +152,8 @@ class Solver:
         since_reinit = np.array(self.steps_since_reinit, dtype=np.int32)
 
         started = _time.perf_counter()
-        (n_steps, dt_min, dt_max, dt_sum, n_samples, status, failed_id) = _core.advance(
+        (n_steps, dt_min, dt_max, dt_sum, binning_seconds, sort_seconds, n_samples, status,
+         failed_id) = _core.advance(
             ps.x, ps.y, ps.u, ps.v, ps.rho, ps.p, ps.m, ps.x_ref, ps.y_ref,
             ps.normal_x, ps.normal_y, ps.kind, ps.id,
             kernel=KERNELS[scheme.kernel], h=self.h, c0=self.c0, rho0=scheme.rho0,
@@ -176,6 +181,8 @@ class Solver:
         stats = self.stats
         stats.steps += int(n_steps)
         stats.wall_seconds += elapsed
+        stats.binning_seconds += float(binning_seconds)
+        stats.sort_seconds += float(sort_seconds)
         stats.particle_steps += int(n_steps) * len(ps)
         if n_steps:
             stats.dt_min = min(stats.dt_min, float(dt_min))

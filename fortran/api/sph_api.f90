@@ -11,7 +11,8 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
                    probe_interval, &
                    max_samples, sample_times, sample_values, &
                    t, step, steps_since_reinit, next_probe_time, t_target, &
-                   n_steps, dt_min, dt_max, dt_sum, n_samples, status, failed_id)
+                   n_steps, dt_min, dt_max, dt_sum, binning_seconds, sort_seconds, &
+                   n_samples, status, failed_id)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT
     use sph_particles, only: particle_state_t, allocate_state
@@ -44,7 +45,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     integer(c_int), intent(inout) :: step, steps_since_reinit
     real(c_double), intent(in) :: t_target
     integer(c_int), intent(out) :: n_steps, n_samples, status, failed_id
-    real(c_double), intent(out) :: dt_min, dt_max, dt_sum
+    real(c_double), intent(out) :: dt_min, dt_max, dt_sum, binning_seconds, sort_seconds
     !f2py integer, intent(hide), depend(x) :: n = len(x)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
     !f2py integer, intent(hide), depend(probe_kind) :: n_probe_slots = len(probe_kind)
@@ -66,6 +67,8 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     dt_min = 0.0_c_double
     dt_max = 0.0_c_double
     dt_sum = 0.0_c_double
+    binning_seconds = 0.0_c_double
+    sort_seconds = 0.0_c_double
     status = STATUS_INVALID_INPUT
     if (.not. kernel_is_valid(kernel) .or. h <= 0 .or. c0 <= 0 .or. n < 1) return
     if (cfl <= 0 .or. force_cfl <= 0 .or. reinit_every < 1) return
@@ -163,6 +166,8 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     dt_min = report%dt_min
     dt_max = report%dt_max
     dt_sum = report%dt_sum
+    binning_seconds = report%binning_seconds
+    sort_seconds = report%sort_seconds
     status = report%status
     failed_id = report%failed_id
 end subroutine advance

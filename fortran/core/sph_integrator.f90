@@ -14,6 +14,7 @@ module sph_integrator
     use sph_motion, only: motion_t, move_bodies
     use sph_density_filter, only: filter_density
     use sph_probes, only: probe_set_t, sample_probes
+    !$ use omp_lib, only: omp_get_wtime
     implicit none
     private
 
@@ -34,6 +35,9 @@ module sph_integrator
         integer :: failed_id = -1        ! particle id that triggered a failure
         ! dt_min and dt_max are the steps the stability limits chose: a step shortened
         ! to land on t_target counts in dt_sum only
+        ! wall time of the neighbour rebuild in the loop: binning into cells, and the
+        ! whole sort (binning and reordering every array), as the step sees them
+        real(wp) :: binning_seconds = 0.0_wp, sort_seconds = 0.0_wp
     end type run_report_t
 
 contains
@@ -51,20 +55,36 @@ contains
 
     !> Sort into cells of the support radius plus the skin for particles moving at
     !> up to max_speed; extent_lo, extent_hi: the particles' bounding box, if known.
-    subroutine sort_particles(state, cells, scheme, max_speed, status, extent_lo, extent_hi)
+    !> binning_seconds, sort_seconds: accumulate the wall time of the binning and of
+    !> the whole sort, if present.
+    subroutine sort_particles(state, cells, scheme, max_speed, status, extent_lo, extent_hi, &
+                              binning_seconds, sort_seconds)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(inout) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(in) :: max_speed
         integer, intent(out) :: status
         real(wp), intent(in), optional :: extent_lo(2), extent_hi(2)
+        real(wp), intent(inout), optional :: binning_seconds, sort_seconds
+        real(wp) :: started, binned
+        started = wall_clock()
         call wrap_periodic(cells, state%x, state%y)
         call sort_into_cells(cells, state%x, state%y, status, &
                              cells%search_radius + cell_skin(scheme, max_speed), &
                              extent_lo, extent_hi)
         if (status /= 0) return
+        binned = wall_clock()
         call permute_state(state, cells%order)
+        if (present(binning_seconds)) binning_seconds = binning_seconds + (binned - started)
+        if (present(sort_seconds)) sort_seconds = sort_seconds + (wall_clock() - started)
     end subroutine sort_particles
+
+    real(wp) function wall_clock()
+        integer(kind=8) :: ticks, rate
+        call system_clock(ticks, rate)
+        wall_clock = real(ticks, wp) / real(rate, wp)
+        !$ wall_clock = omp_get_wtime()
+    end function wall_clock
 
     subroutine advance_to(state, cells, scheme, motion, probes, clock, t_target, report)
         type(particle_state_t), intent(inout) :: state
@@ -98,7 +118,8 @@ contains
             call merge_boxes(extent_lo, extent_hi, fluid_lo, fluid_hi)
             call merge_boxes(extent_lo, extent_hi, body_lo, body_hi)
             max_speed = max(fluid_speed, body_speed)
-            call sort_particles(state, cells, scheme, max_speed, sort_status, extent_lo, extent_hi)
+            call sort_particles(state, cells, scheme, max_speed, sort_status, extent_lo, extent_hi, &
+                                report%binning_seconds, report%sort_seconds)
             if (sort_status /= 0) then
                 report%status = STATUS_LEFT_DOMAIN
                 return
