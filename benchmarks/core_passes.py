@@ -36,7 +36,6 @@ def tank_with(n_fluid: int, scheme: Scheme) -> HydrostaticTank:
 
 
 SOLVER_SUBDIVISION = 2     # the core's DEFAULT_SUBDIVISION
-SUBDIVISIONS = (SOLVER_SUBDIVISION, 1)
 
 
 def time_tank(tank: HydrostaticTank, repeat: int, subdivision: int = SOLVER_SUBDIVISION,
@@ -111,7 +110,8 @@ def main(argv=None) -> int:
             set_threads(n_threads)
             row = time_tank(tank, repeat)
             coarse = time_tank(tank, repeat, subdivision=1)
-            row.update(threads=n_threads, repeat=repeat, **time_steps(tank, max(10, repeat // 2)),
+            row.update(threads=n_threads, repeat=repeat,
+                       **time_steps(tank, max(10, repeat // 2)),
                        **{f"{key}_3x3": coarse[key]
                           for key in ("bin_s", "sort_s", "rates_s", "floor_s")})
             rows.append(row)
