@@ -18,7 +18,7 @@ module sph_integrator
     implicit none
     private
 
-    public :: run_clock_t, run_report_t, advance_to, sort_particles, cell_skin
+    public :: run_clock_t, run_report_t, advance_to, sort_particles, cell_skin, wall_clock
 
     !> Everything besides the particles that a restart needs to continue exactly.
     type :: run_clock_t
@@ -79,6 +79,7 @@ contains
         if (present(sort_seconds)) sort_seconds = sort_seconds + (wall_clock() - started)
     end subroutine sort_particles
 
+    !> Seconds on the OpenMP wall clock (system_clock without OpenMP).
     real(wp) function wall_clock()
         integer(kind=8) :: ticks, rate
         call system_clock(ticks, rate)

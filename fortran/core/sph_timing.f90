@@ -11,21 +11,13 @@ module sph_timing
     use sph_cell_list, only: cell_list_t, neighbour_segments, sort_into_cells, bounding_box, &
                              MAX_SEGMENTS
     use sph_rates, only: compute_rates
-    use sph_integrator, only: sort_particles, cell_skin
-    !$ use omp_lib, only: omp_get_wtime
+    use sph_integrator, only: sort_particles, cell_skin, wall_clock
     implicit none
     private
 
     public :: time_passes
 
 contains
-
-    real(wp) function wall_clock()
-        integer(kind=8) :: ticks, rate
-        call system_clock(ticks, rate)
-        wall_clock = real(ticks, wp) / real(rate, wp)
-        !$ wall_clock = omp_get_wtime()
-    end function wall_clock
 
     !> Seconds per call of each pass, averaged over n_repeat calls; `checksum` keeps
     !> the floor loop from being optimised away.
