@@ -37,6 +37,7 @@ core_sources = templated_sources + files(
   'fortran/core/sph_particles.f90',
   'fortran/core/sph_cell_list.f90',
   'fortran/core/sph_motion.f90',
+  'fortran/core/sph_loads.f90',
   'fortran/core/sph_density_filter.f90',
   'fortran/core/sph_probes.f90',
   'fortran/core/sph_integrator.f90',

@@ -1,4 +1,9 @@
-"""Probes sampled inside the core's step loop, and the time series they produce."""
+"""Probes sampled inside the core's step loop, and the time series they produce.
+
+The kind codes are those of fortran/core/sph_probes.f90. Probes "in the body frame"
+are fixed to the moving body (a sloshing tank): their coordinates are body-frame
+coordinates, and the core moves them with the body's law at every sample.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +12,23 @@ from dataclasses import dataclass
 import numpy as np
 
 PRESSURE, ELEVATION, MAX_X, MAX_Y, KINETIC, POTENTIAL, ELASTIC = range(1, 8)
+BODY_PRESSURE, BODY_ELEVATION, BODY_RUNUP = range(8, 11)
+LOAD_X, LOAD_Y, LOAD_MOMENT, BODY_POWER = range(11, 15)
+WORK, VISCOUS_DISSIPATION, DIFFUSIVE_DISSIPATION = range(15, 18)
+BODY_X, BODY_Y, BODY_THETA = range(18, 21)
+
+#: kinds whose value comes from the fluid's momentum balance (sph_loads.f90)
+LOAD_PROBE_KINDS = {LOAD_X, LOAD_Y, LOAD_MOMENT, BODY_POWER, WORK}
+#: kind code -> name, as stored with each probe series
+KIND_NAMES = {PRESSURE: "pressure", ELEVATION: "elevation", MAX_X: "front",
+              MAX_Y: "column_height", KINETIC: "kinetic_energy",
+              POTENTIAL: "potential_energy", ELASTIC: "elastic_energy",
+              BODY_PRESSURE: "body_pressure", BODY_ELEVATION: "body_elevation",
+              BODY_RUNUP: "body_runup", LOAD_X: "load_x", LOAD_Y: "load_y",
+              LOAD_MOMENT: "load_moment", BODY_POWER: "body_power", WORK: "work",
+              VISCOUS_DISSIPATION: "viscous_dissipation",
+              DIFFUSIVE_DISSIPATION: "diffusive_dissipation", BODY_X: "body_x",
+              BODY_Y: "body_y", BODY_THETA: "body_theta"}
 
 
 @dataclass(frozen=True)
@@ -46,6 +68,49 @@ class Probe:
         return [cls("kinetic_energy", KINETIC, unit="J/m"),
                 cls("potential_energy", POTENTIAL, unit="J/m"),
                 cls("elastic_energy", ELASTIC, unit="J/m")]
+
+    @classmethod
+    def dissipation(cls) -> list["Probe"]:
+        """Energy taken out of the fluid since t = 0 by the artificial viscosity and by
+        the density diffusion, each summed from its own term in the pair loop [J/m]."""
+        return [cls("viscous_dissipation", VISCOUS_DISSIPATION, unit="J/m"),
+                cls("diffusive_dissipation", DIFFUSIVE_DISSIPATION, unit="J/m")]
+
+    # --- fixed to the moving body (x, y in its frame) -------------------------------
+
+    @classmethod
+    def body_pressure(cls, name: str, x: float, y: float) -> "Probe":
+        """Fluid pressure at the body-frame point (x, y), moving with the body [Pa]."""
+        return cls(name, BODY_PRESSURE, x, y, 0.0, "Pa")
+
+    @classmethod
+    def body_elevation(cls, name: str, x: float, y_bottom: float, length: float) -> "Probe":
+        """Free surface on the line from the body-frame point (x, y_bottom) along the
+        body's up direction (it tilts when the body rolls): its distance from that
+        point [m], 0 when the line is dry."""
+        return cls(name, BODY_ELEVATION, x, y_bottom, length, "m")
+
+    @classmethod
+    def body_runup(cls, name: str, x_lo: float, width: float) -> "Probe":
+        """Highest body-frame y of fluid whose body-frame x is in [x_lo, x_lo + width]:
+        the run-up along a wall [m]."""
+        return cls(name, BODY_RUNUP, x_lo, 0.0, width, "m")
+
+    @classmethod
+    def body_loads(cls) -> list["Probe"]:
+        """Force of the fluid on the body [N/m], its moment about the moving pivot
+        [N m/m], the power the body puts into the fluid [W/m] and its time integral,
+        the work [J/m]. Every boundary particle must belong to the body."""
+        return [cls("force_x", LOAD_X, unit="N/m"), cls("force_y", LOAD_Y, unit="N/m"),
+                cls("moment", LOAD_MOMENT, unit="N m/m"), cls("power", BODY_POWER, unit="W/m"),
+                cls("work", WORK, unit="J/m")]
+
+    @classmethod
+    def body_motion(cls) -> list["Probe"]:
+        """The body's own displacement X, Y [m] and rotation theta [rad], as the run
+        applied it."""
+        return [cls("body_x", BODY_X, unit="m"), cls("body_y", BODY_Y, unit="m"),
+                cls("body_theta", BODY_THETA, unit="rad")]
 
 
 class ProbeSeries:

@@ -15,8 +15,8 @@ import numpy as np
 from . import _core
 from .errors import STATUS_ERRORS, CaseError
 from .motion import Motion
-from .particles import BODY, ParticleSet
-from .probes import Probe, ProbeSeries
+from .particles import BODY, WALL, ParticleSet
+from .probes import LOAD_PROBE_KINDS, Probe, ProbeSeries
 from .scheme import DIFFUSION_FORMS, KERNELS, REINIT_FORMS, Scheme
 
 
@@ -44,10 +44,13 @@ class StepStats:
     dt_sum: float = 0.0
     wall_seconds: float = 0.0
     particle_steps: int = 0
-    # of wall_seconds: the neighbour rebuild, timed inside the step loop (binning into
-    # cells, and the whole sort: binning plus reordering every array)
+    # of wall_seconds, timed inside the step loop: the neighbour rebuild (binning into
+    # cells, and the whole sort: binning plus reordering every array), placing the
+    # bodies by their law, and the probes with the energy budget
     binning_seconds: float = 0.0
     sort_seconds: float = 0.0
+    motion_seconds: float = 0.0
+    probe_seconds: float = 0.0
 
     @property
     def dt_mean(self) -> float:
@@ -103,8 +106,11 @@ class Solver:
         self.step = 0
         self.steps_since_reinit = 0
         self.next_probe_time = 0.0
+        # work of the body on the fluid, viscous and diffusive dissipation since t = 0
+        self.budget = np.zeros(3)
         self.stats = StepStats()
         self._check_particles_inside()
+        self._check_load_probes()
         self._probe_arguments = self.series.core_arguments()
 
     def _check_particles_inside(self) -> None:
@@ -118,16 +124,30 @@ class Solver:
                                           f"not within [{self.domain.lo[axis]}, "
                                           f"{self.domain.hi[axis]}]")
 
+    def _check_load_probes(self) -> None:
+        # the loads come from the fluid's momentum balance: they are the load on all
+        # boundary particles, and the body power assumes that all of them move as one
+        kinds = {probe.kind for probe in self.series.probes}
+        if not kinds & LOAD_PROBE_KINDS:
+            return
+        present = set(np.unique(self.particles.kind).tolist())
+        if WALL in present and BODY in present:
+            raise CaseError("probes", "loads, body power and work need every boundary "
+                                      "particle on the moving body; this set has fixed "
+                                      "walls as well")
+
     def clock(self) -> dict:
         """Everything besides the particles that a restart needs."""
         return dict(t=self.t, step=self.step, steps_since_reinit=self.steps_since_reinit,
-                    next_probe_time=self.next_probe_time)
+                    next_probe_time=self.next_probe_time, budget=self.budget.tolist())
 
-    def set_clock(self, t: float, step: int, steps_since_reinit: int, next_probe_time: float):
+    def set_clock(self, t: float, step: int, steps_since_reinit: int, next_probe_time: float,
+                  budget=(0.0, 0.0, 0.0)):
         self.t = float(t)
         self.step = int(step)
         self.steps_since_reinit = int(steps_since_reinit)
         self.next_probe_time = float(next_probe_time)
+        self.budget = np.array(budget, dtype=float)
 
     def advance_to(self, t_end: float) -> None:
         """Run the step loop in Fortran until t == t_end (the last step is shortened).
@@ -150,9 +170,10 @@ class Solver:
         next_probe_time = np.array(self.next_probe_time)
         step = np.array(self.step, dtype=np.int32)
         since_reinit = np.array(self.steps_since_reinit, dtype=np.int32)
+        budget = np.array(self.budget, dtype=float)
 
         started = _time.perf_counter()
-        (n_steps, dt_min, dt_max, dt_sum, binning_seconds, sort_seconds, n_samples, status,
+        (n_steps, dt_min, dt_max, dt_sum, timings, n_samples, status,
          failed_id) = _core.advance(
             ps.x, ps.y, ps.u, ps.v, ps.rho, ps.p, ps.m, ps.x_ref, ps.y_ref,
             ps.normal_x, ps.normal_y, ps.kind, ps.id,
@@ -168,21 +189,24 @@ class Solver:
             probe_interval=self.probe_interval if n_probes else 1.0,
             sample_times=sample_times, sample_values=sample_values,
             t=t, step=step, steps_since_reinit=since_reinit,
-            next_probe_time=next_probe_time, t_target=float(t_end))
+            next_probe_time=next_probe_time, budget=budget, t_target=float(t_end))
         elapsed = _time.perf_counter() - started
 
         self.t = float(t)
         self.step = int(step)
         self.steps_since_reinit = int(since_reinit)
         self.next_probe_time = float(next_probe_time)
+        self.budget = budget
         if n_probes and n_samples:
             self.series.append(sample_times[:n_samples],
                                sample_values[:n_probes * n_samples].reshape(n_samples, n_probes))
         stats = self.stats
         stats.steps += int(n_steps)
         stats.wall_seconds += elapsed
-        stats.binning_seconds += float(binning_seconds)
-        stats.sort_seconds += float(sort_seconds)
+        stats.binning_seconds += float(timings[0])
+        stats.sort_seconds += float(timings[1])
+        stats.motion_seconds += float(timings[2])
+        stats.probe_seconds += float(timings[3])
         stats.particle_steps += int(n_steps) * len(ps)
         if n_steps:
             stats.dt_min = min(stats.dt_min, float(dt_min))

@@ -6,19 +6,19 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
                    kernel, h, c0, rho0, gamma, gravity_x, gravity_y, alpha, &
                    diffusion, delta, reinit, reinit_every, cfl, force_cfl, &
                    box_lo_x, box_lo_y, box_hi_x, box_hi_y, periodic_x, periodic_y, &
-                   motion_law, motion_params, n_table, table_t, table_q, &
+                   motion_law, motion_params, ramp_shape, n_table, table_t, table_q, &
                    n_probes, n_probe_slots, probe_kind, probe_x, probe_y, probe_param, &
                    probe_interval, &
                    max_samples, sample_times, sample_values, &
-                   t, step, steps_since_reinit, next_probe_time, t_target, &
-                   n_steps, dt_min, dt_max, dt_sum, binning_seconds, sort_seconds, &
-                   n_samples, status, failed_id)
+                   t, step, steps_since_reinit, next_probe_time, budget, t_target, &
+                   n_steps, dt_min, dt_max, dt_sum, timings, n_samples, status, failed_id)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
-    use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT
-    use sph_particles, only: particle_state_t, allocate_state
+    use sph_scheme, only: scheme_t, STATUS_INVALID_INPUT, DIFFUSION_OFF, DIFFUSION_ANTUONO, &
+                          REINIT_OFF, REINIT_MLS
+    use sph_particles, only: particle_state_t, allocate_state, KIND_FLUID, KIND_BODY
     use sph_cell_list, only: cell_list_t, allocate_cell_list
     use sph_kernels, only: kernel_support_factor, kernel_is_valid
-    use sph_motion, only: motion_t, motion_is_valid
+    use sph_motion, only: motion_t, motion_is_valid, set_motion
     use sph_probes, only: probe_set_t, probe_kind_is_valid
     use sph_integrator, only: run_clock_t, run_report_t, advance_to
     implicit none
@@ -31,7 +31,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     real(c_double), intent(in) :: cfl, force_cfl
     real(c_double), intent(in) :: box_lo_x, box_lo_y, box_hi_x, box_hi_y
     integer(c_int), intent(in) :: periodic_x, periodic_y
-    integer(c_int), intent(in) :: motion_law, n_table
+    integer(c_int), intent(in) :: motion_law, ramp_shape, n_table
     real(c_double), intent(in) :: motion_params(12), table_t(n_table), table_q(3 * n_table)
     ! n_probes of the n_probe_slots (>= 1, so that no array is empty) are in use
     integer(c_int), intent(in) :: n_probes, n_probe_slots, max_samples
@@ -42,10 +42,14 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     real(c_double), intent(inout) :: sample_times(max_samples)
     real(c_double), intent(inout) :: sample_values(n_probe_slots * max_samples)
     real(c_double), intent(inout) :: t, next_probe_time
+    ! work of the body, viscous and diffusive dissipation since t = 0 (run_clock_t)
+    real(c_double), intent(inout) :: budget(3)
     integer(c_int), intent(inout) :: step, steps_since_reinit
     real(c_double), intent(in) :: t_target
     integer(c_int), intent(out) :: n_steps, n_samples, status, failed_id
-    real(c_double), intent(out) :: dt_min, dt_max, dt_sum, binning_seconds, sort_seconds
+    real(c_double), intent(out) :: dt_min, dt_max, dt_sum
+    ! wall time in the loop: binning, whole sort, placing bodies, probes and budget
+    real(c_double), intent(out) :: timings(4)
     !f2py integer, intent(hide), depend(x) :: n = len(x)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
     !f2py integer, intent(hide), depend(probe_kind) :: n_probe_slots = len(probe_kind)
@@ -67,11 +71,14 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     dt_min = 0.0_c_double
     dt_max = 0.0_c_double
     dt_sum = 0.0_c_double
-    binning_seconds = 0.0_c_double
-    sort_seconds = 0.0_c_double
+    timings = 0.0_c_double
     status = STATUS_INVALID_INPUT
     if (.not. kernel_is_valid(kernel) .or. h <= 0 .or. c0 <= 0 .or. n < 1) return
     if (cfl <= 0 .or. force_cfl <= 0 .or. reinit_every < 1) return
+    if (diffusion < DIFFUSION_OFF .or. diffusion > DIFFUSION_ANTUONO) return
+    if (reinit < REINIT_OFF .or. reinit > REINIT_MLS) return
+    if (rho0 <= 0 .or. gamma <= 1 .or. alpha < 0 .or. delta < 0) return
+    if (any(kind < KIND_FLUID .or. kind > KIND_BODY)) return
     if (n_probes > n_probe_slots .or. n_probes < 0) return
     if (n_probes > 0 .and. probe_interval <= 0) return
     if (n_probes > 0) then
@@ -92,15 +99,8 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     scheme%cfl = cfl
     scheme%force_cfl = force_cfl
 
-    motion%law = motion_law
-    motion%pivot = motion_params(1:2)
-    motion%ramp_time = motion_params(3)
-    motion%amplitude = motion_params(4:6)
-    motion%omega = motion_params(7:9)
-    motion%phase = motion_params(10:12)
-    allocate (motion%table_t(n_table), motion%table_q(3, n_table))
-    motion%table_t = table_t
-    motion%table_q = reshape(table_q, [3, n_table])
+    call set_motion(motion, motion_law, motion_params, ramp_shape, table_t, &
+                    reshape(table_q, [3, n_table]))
     if (.not. motion_is_valid(motion)) return
 
     probes%n = n_probes
@@ -139,6 +139,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     clock%step = step
     clock%steps_since_reinit = steps_since_reinit
     clock%next_probe_time = next_probe_time
+    clock%budget = budget
     call advance_to(state, cells, scheme, motion, probes, clock, t_target, report)
 
     x = state%x
@@ -158,6 +159,7 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     step = clock%step
     steps_since_reinit = clock%steps_since_reinit
     next_probe_time = clock%next_probe_time
+    budget = clock%budget
     n_samples = probes%n_samples
     sample_times(1:n_samples) = probes%times(1:n_samples)
     sample_values(1:n_probes * n_samples) = reshape(probes%values(:, 1:n_samples), &
@@ -166,11 +168,44 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     dt_min = report%dt_min
     dt_max = report%dt_max
     dt_sum = report%dt_sum
-    binning_seconds = report%binning_seconds
-    sort_seconds = report%sort_seconds
+    timings = [report%binning_seconds, report%sort_seconds, report%motion_seconds, &
+               report%probe_seconds]
     status = report%status
     failed_id = report%failed_id
 end subroutine advance
+
+! The prescribed motion at the given times: (X, Y, theta) and their first two time
+! derivatives, as the step loop evaluates them (tests of the Python mirror).
+subroutine motion_samples(n, motion_law, motion_params, ramp_shape, n_table, table_t, &
+                          table_q, times, q, dq, ddq, status)
+    use, intrinsic :: iso_c_binding, only: c_double, c_int
+    use sph_motion, only: motion_t, motion_is_valid, set_motion, prepare_motion, &
+                          evaluate_motion
+    implicit none
+    integer(c_int), intent(in) :: n, motion_law, ramp_shape, n_table
+    real(c_double), intent(in) :: motion_params(12), table_t(n_table), table_q(3 * n_table)
+    real(c_double), intent(in) :: times(n)
+    real(c_double), intent(out) :: q(3 * n), dq(3 * n), ddq(3 * n)
+    integer(c_int), intent(out) :: status
+    !f2py integer, intent(hide), depend(times) :: n = len(times)
+    !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
+    type(motion_t) :: motion
+    integer :: k
+
+    q = 0
+    dq = 0
+    ddq = 0
+    status = 1
+    call set_motion(motion, motion_law, motion_params, ramp_shape, table_t, &
+                    reshape(table_q, [3, n_table]))
+    if (.not. motion_is_valid(motion)) return
+    call prepare_motion(motion)
+    do k = 1, n
+        call evaluate_motion(motion, times(k), q(3 * k - 2:3 * k), dq(3 * k - 2:3 * k), &
+                             ddq(3 * k - 2:3 * k))
+    end do
+    status = 0
+end subroutine motion_samples
 
 subroutine max_threads(n_threads)
     use, intrinsic :: iso_c_binding, only: c_int

@@ -1,7 +1,8 @@
 !> Modified-Euler (predictor-corrector) time stepping with the adaptive step of
 !> SPEC section 3. advance_to runs the whole step loop: sort, boundary motion,
-!> density filter and probes at their own intervals, and a check of every step that
-!> restores the last good state and returns a status instead of stopping.
+!> density filter and probes at their own intervals, the energy budget's time
+!> integrals when a probe asks for them, and a check of every step that restores the
+!> last good state and returns a status instead of stopping.
 module sph_integrator
     use sph_kinds, only: wp
     use sph_scheme, only: scheme_t, REINIT_OFF, STATUS_OK, STATUS_NON_FINITE, &
@@ -11,9 +12,10 @@ module sph_integrator
     use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic, merge_boxes, &
                              bounding_box
     use sph_rates, only: compute_rates, refresh_pressure
-    use sph_motion, only: motion_t, move_bodies
+    use sph_motion, only: motion_t, move_bodies, prepare_motion, evaluate_motion
     use sph_density_filter, only: filter_density
-    use sph_probes, only: probe_set_t, sample_probes
+    use sph_probes, only: probe_set_t, sample_probes, probes_track_energy
+    use sph_loads, only: fluid_load
     !$ use omp_lib, only: omp_get_wtime
     implicit none
     private
@@ -26,6 +28,9 @@ module sph_integrator
         integer :: step = 0
         integer :: steps_since_reinit = 0
         real(wp) :: next_probe_time = 0.0_wp
+        ! energy budget since t = 0: work of the moving body on the fluid, energy taken
+        ! out by the artificial viscosity and by the density diffusion [J per unit width]
+        real(wp) :: budget(3) = 0.0_wp
     end type run_clock_t
 
     type :: run_report_t
@@ -38,6 +43,8 @@ module sph_integrator
         ! wall time of the neighbour rebuild in the loop: binning into cells, and the
         ! whole sort (binning and reordering every array), as the step sees them
         real(wp) :: binning_seconds = 0.0_wp, sort_seconds = 0.0_wp
+        ! wall time of placing the bodies, and of the probes with the energy budget
+        real(wp) :: motion_seconds = 0.0_wp, probe_seconds = 0.0_wp
     end type run_report_t
 
 contains
@@ -91,7 +98,7 @@ contains
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(inout) :: cells
         type(scheme_t), intent(in) :: scheme
-        type(motion_t), intent(in) :: motion
+        type(motion_t), intent(inout) :: motion
         type(probe_set_t), intent(inout) :: probes
         type(run_clock_t), intent(inout) :: clock
         real(wp), intent(in) :: t_target
@@ -102,10 +109,16 @@ contains
         ! so that neither the cell sort nor the time step needs a pass of its own
         real(wp) :: wall_lo(2), wall_hi(2), fluid_lo(2), fluid_hi(2), body_lo(2), body_hi(2)
         real(wp) :: extent_lo(2), extent_hi(2)
-        logical :: all_finite
+        ! the energy budget's rates at the step's midpoint: body power, dissipations
+        real(wp) :: budget_rates(3), dissipation(2)
+        real(wp) :: started
+        logical :: all_finite, track_energy, probes_due
         integer :: sort_status, bad
 
         dt_floor = scheme%dt_collapse_ratio * scheme%cfl * scheme%h / scheme%c0
+        track_energy = probes_track_energy(probes)
+        budget_rates = 0.0_wp
+        call prepare_motion(motion)
         ! the index lists, so that the first move_bodies places the bodies by their law
         ! and reports their extent and speed before the first sort
         call index_particle_kinds(state)
@@ -113,7 +126,9 @@ contains
         call kind_extent(state, KIND_FLUID, fluid_lo, fluid_hi)
         fluid_speed = fastest_fluid(state)
         do
+            started = wall_clock()
             call move_bodies(state, motion, clock%t, body_lo, body_hi, body_speed)
+            report%motion_seconds = report%motion_seconds + (wall_clock() - started)
             extent_lo = wall_lo
             extent_hi = wall_hi
             call merge_boxes(extent_lo, extent_hi, fluid_lo, fluid_hi)
@@ -130,19 +145,25 @@ contains
                 call filter_density(state, cells, scheme)
                 clock%steps_since_reinit = 0
             end if
-            if (probes%n > 0 .and. clock%t >= clock%next_probe_time) then
-                call refresh_pressure(state, cells, scheme)
-                call sample_probes(probes, state, cells, scheme, clock%t)
-                do while (clock%next_probe_time <= clock%t)
-                    clock%next_probe_time = clock%next_probe_time + probes%interval
-                end do
-            end if
-            if (clock%t >= t_target) then
+            probes_due = probes%n > 0 .and. clock%t >= clock%next_probe_time
+            if (clock%t >= t_target .and. .not. probes_due) then
                 call refresh_pressure(state, cells, scheme)
                 exit
             end if
 
+            ! the step's first evaluation; probes read its pressure and, for the loads
+            ! on a body, its accelerations
             call compute_rates(state, cells, scheme, max_acceleration)
+            if (probes_due) then
+                started = wall_clock()
+                call sample_probes(probes, state, cells, scheme, motion, clock%t, clock%budget)
+                do while (clock%next_probe_time <= clock%t)
+                    clock%next_probe_time = clock%next_probe_time + probes%interval
+                end do
+                report%probe_seconds = report%probe_seconds + (wall_clock() - started)
+            end if
+            if (clock%t >= t_target) exit
+
             dt = scheme%cfl * scheme%h / (scheme%c0 + max_speed)
             if (max_acceleration > 0.0_wp) &
                 dt = min(dt, scheme%force_cfl * sqrt(scheme%h / max_acceleration))
@@ -157,8 +178,17 @@ contains
 
             call save_old_state(state)
             call predict(state, 0.5_wp * dt)
+            started = wall_clock()
             call move_bodies(state, motion, clock%t + 0.5_wp * dt)
-            call compute_rates(state, cells, scheme, max_acceleration)
+            report%motion_seconds = report%motion_seconds + (wall_clock() - started)
+            call compute_rates(state, cells, scheme, max_acceleration, dissipation)
+            if (track_energy) then
+                ! the corrector advances with the midpoint rates: so does the budget
+                started = wall_clock()
+                budget_rates(1) = body_power(state, scheme, motion, clock%t + 0.5_wp * dt)
+                budget_rates(2:3) = dissipation
+                report%probe_seconds = report%probe_seconds + (wall_clock() - started)
+            end if
             call correct(state, dt, fluid_lo, fluid_hi, fluid_speed, all_finite)
 
             ! the corrector's box and finiteness flag find a bad step; the serial
@@ -177,12 +207,29 @@ contains
             else
                 clock%t = clock%t + dt
             end if
+            if (track_energy) clock%budget = clock%budget + dt * budget_rates
             clock%step = clock%step + 1
             clock%steps_since_reinit = clock%steps_since_reinit + 1
             report%n_steps = report%n_steps + 1
             report%dt_sum = report%dt_sum + dt
         end do
     end subroutine advance_to
+
+    !> Power the moving body puts into the fluid at time t, from the fluid's current
+    !> rates (sph_loads): -(F . U + Omega M), F and M the load on the body about its
+    !> moving pivot, U and Omega the pivot's velocity and the angular velocity.
+    real(wp) function body_power(state, scheme, motion, t)
+        type(particle_state_t), intent(in) :: state
+        type(scheme_t), intent(in) :: scheme
+        type(motion_t), intent(in) :: motion
+        real(wp), intent(in) :: t
+        real(wp) :: q(3), dq(3), ddq(3), load(2), moment
+        body_power = 0.0_wp
+        if (state%n_body == 0) return
+        call evaluate_motion(motion, t, q, dq, ddq)
+        call fluid_load(state, scheme%gravity, motion%pivot + q(1:2), load, moment)
+        body_power = -(load(1) * dq(1) + load(2) * dq(2) + moment * dq(3))
+    end function body_power
 
     !> Largest fluid speed, on entry to the step loop (the corrector keeps it after).
     real(wp) function fastest_fluid(state) result(max_speed)

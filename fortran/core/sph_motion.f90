@@ -2,6 +2,12 @@
 !> translation X(t), Y(t) and rotation theta(t) about a pivot, each harmonic with a
 !> smooth start ramp, or interpolated from a time table. Position, velocity and
 !> acceleration are exact derivatives of one law, evaluated at every sub-step.
+!>
+!> The Adami wall pressure takes the wall acceleration, so a jump in it is a pressure
+!> jump at every wall particle: both laws are C2 in time. The default ramp is the
+!> quintic smoothstep (displacement, velocity and acceleration continuous at both of
+!> its ends); the half-cosine ramp, whose acceleration jumps where it ends, is kept
+!> for comparison. Tables are interpolated by a natural cubic spline.
 module sph_motion
     use sph_kinds, only: wp
     use sph_particles, only: particle_state_t
@@ -9,11 +15,16 @@ module sph_motion
     private
 
     public :: motion_t, MOTION_NONE, MOTION_HARMONIC, MOTION_TABLE
-    public :: evaluate_motion, move_bodies, motion_is_valid
+    public :: RAMP_SMOOTHSTEP, RAMP_HALF_COSINE
+    public :: evaluate_motion, move_bodies, motion_is_valid, prepare_motion, set_motion
+    public :: body_to_world, world_to_body, body_direction
 
     integer, parameter :: MOTION_NONE = 0
     integer, parameter :: MOTION_HARMONIC = 1
     integer, parameter :: MOTION_TABLE = 2
+
+    integer, parameter :: RAMP_SMOOTHSTEP = 0    ! r = s^3 (10 - 15 s + 6 s^2), C2 at both ends
+    integer, parameter :: RAMP_HALF_COSINE = 1   ! r = (1 - cos(pi s)) / 2, C1 only
 
     real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
 
@@ -21,32 +32,96 @@ module sph_motion
         integer :: law = MOTION_NONE
         real(wp) :: pivot(2) = 0.0_wp
         real(wp) :: ramp_time = 0.0_wp
+        integer :: ramp_shape = RAMP_SMOOTHSTEP
         ! harmonic: amplitude, angular frequency, phase of X, Y, theta
         real(wp) :: amplitude(3) = 0.0_wp, omega(3) = 0.0_wp, phase(3) = 0.0_wp
-        ! table: times and X, Y, theta at those times (cubic Hermite, Catmull-Rom slopes)
-        real(wp), allocatable :: table_t(:), table_q(:, :)
+        ! table: times and X, Y, theta at those times, and the spline's second
+        ! derivatives there (prepare_motion)
+        real(wp), allocatable :: table_t(:), table_q(:, :), table_curvature(:, :)
     end type motion_t
 
 contains
 
+    !> A law from flat parameters: params = pivot (2), ramp time, then amplitude, angular
+    !> frequency and phase of X, Y, theta (3 each); table_q(:, k) = X, Y, theta at
+    !> table_t(k).
+    subroutine set_motion(motion, law, params, ramp_shape, table_t, table_q)
+        type(motion_t), intent(out) :: motion
+        integer, intent(in) :: law, ramp_shape
+        real(wp), intent(in) :: params(12), table_t(:), table_q(:, :)
+        motion%law = law
+        motion%pivot = params(1:2)
+        motion%ramp_time = params(3)
+        motion%ramp_shape = ramp_shape
+        motion%amplitude = params(4:6)
+        motion%omega = params(7:9)
+        motion%phase = params(10:12)
+        motion%table_t = table_t
+        motion%table_q = table_q
+    end subroutine set_motion
+
     pure logical function motion_is_valid(motion)
         type(motion_t), intent(in) :: motion
-        motion_is_valid = .true.
+        integer :: n
+        motion_is_valid = motion%ramp_time >= 0.0_wp .and. &
+            (motion%ramp_shape == RAMP_SMOOTHSTEP .or. motion%ramp_shape == RAMP_HALF_COSINE)
         select case (motion%law)
         case (MOTION_NONE, MOTION_HARMONIC)
-            motion_is_valid = motion%ramp_time >= 0.0_wp
         case (MOTION_TABLE)
-            if (.not. allocated(motion%table_t)) then
-                motion_is_valid = .false.
-            else if (size(motion%table_t) < 2) then
+            if (.not. allocated(motion%table_t) .or. .not. allocated(motion%table_q)) then
                 motion_is_valid = .false.
             else
-                motion_is_valid = all(motion%table_t(2:) > motion%table_t(:size(motion%table_t) - 1))
+                n = size(motion%table_t)
+                if (n < 2 .or. size(motion%table_q, 1) /= 3 .or. size(motion%table_q, 2) /= n) then
+                    motion_is_valid = .false.
+                else
+                    motion_is_valid = motion_is_valid .and. &
+                        all(motion%table_t(2:) > motion%table_t(:n - 1))
+                end if
             end if
         case default
             motion_is_valid = .false.
         end select
     end function motion_is_valid
+
+    !> Once per call, before the step loop: the spline of a table law.
+    subroutine prepare_motion(motion)
+        type(motion_t), intent(inout) :: motion
+        integer :: k
+        if (motion%law /= MOTION_TABLE) return
+        if (allocated(motion%table_curvature)) deallocate (motion%table_curvature)
+        allocate (motion%table_curvature(3, size(motion%table_t)))
+        do k = 1, 3
+            call natural_spline(motion%table_t, motion%table_q(k, :), &
+                                motion%table_curvature(k, :))
+        end do
+    end subroutine prepare_motion
+
+    !> Second derivatives of the natural cubic spline through (t, q): the tridiagonal
+    !> system of C2 continuity, solved by the Thomas algorithm (pysph_f.motion mirrors it).
+    pure subroutine natural_spline(t, q, curvature)
+        real(wp), intent(in) :: t(:), q(:)
+        real(wp), intent(out) :: curvature(:)
+        real(wp) :: upper(size(t)), rhs(size(t)), pivot_value, left, right
+        integer :: n, j
+        n = size(t)
+        curvature = 0.0_wp
+        if (n < 3) return
+        ! rows j = 2 .. n-1: left M_{j-1} + 2 (left + right) M_j + right M_{j+1} = rhs_j
+        upper = 0.0_wp
+        rhs = 0.0_wp
+        do j = 2, n - 1
+            left = t(j) - t(j - 1)
+            right = t(j + 1) - t(j)
+            pivot_value = 2.0_wp * (left + right) - left * upper(j - 1)
+            upper(j) = right / pivot_value
+            rhs(j) = (6.0_wp * ((q(j + 1) - q(j)) / right - (q(j) - q(j - 1)) / left) &
+                      - left * rhs(j - 1)) / pivot_value
+        end do
+        do j = n - 1, 2, -1
+            curvature(j) = rhs(j) - upper(j) * curvature(j + 1)
+        end do
+    end subroutine natural_spline
 
     !> q = (X, Y, theta) and its first two time derivatives at time t.
     pure subroutine evaluate_motion(motion, t, q, dq, ddq)
@@ -61,7 +136,7 @@ contains
         ddq = 0.0_wp
         select case (motion%law)
         case (MOTION_HARMONIC)
-            call start_ramp(motion%ramp_time, t, r, dr, ddr)
+            call start_ramp(motion%ramp_shape, motion%ramp_time, t, r, dr, ddr)
             do k = 1, 3
                 arg = motion%omega(k) * t + motion%phase(k)
                 s = motion%amplitude(k) * sin(arg)
@@ -71,15 +146,17 @@ contains
                 ddq(k) = ddr * s + 2.0_wp * dr * c - r * motion%omega(k)**2 * s
             end do
         case (MOTION_TABLE)
-            call interpolate_table(motion%table_t, motion%table_q, t, q, dq, ddq)
+            call interpolate_table(motion%table_t, motion%table_q, motion%table_curvature, &
+                                   t, q, dq, ddq)
         end select
     end subroutine evaluate_motion
 
-    !> Half-cosine ramp from 0 to 1 over ramp_time, with its derivatives.
-    pure subroutine start_ramp(ramp_time, t, r, dr, ddr)
+    !> Ramp r(t) from 0 to 1 over ramp_time, with its derivatives.
+    pure subroutine start_ramp(shape, ramp_time, t, r, dr, ddr)
+        integer, intent(in) :: shape
         real(wp), intent(in) :: ramp_time, t
         real(wp), intent(out) :: r, dr, ddr
-        real(wp) :: w
+        real(wp) :: s, w
         if (ramp_time <= 0.0_wp .or. t >= ramp_time) then
             r = 1.0_wp
             dr = 0.0_wp
@@ -88,23 +165,27 @@ contains
             r = 0.0_wp
             dr = 0.0_wp
             ddr = 0.0_wp
-        else
+        else if (shape == RAMP_HALF_COSINE) then
             w = pi / ramp_time
             r = 0.5_wp * (1.0_wp - cos(w * t))
             dr = 0.5_wp * w * sin(w * t)
             ddr = 0.5_wp * w * w * cos(w * t)
+        else
+            s = t / ramp_time
+            r = s**3 * (10.0_wp - 15.0_wp * s + 6.0_wp * s * s)
+            dr = 30.0_wp * s * s * (1.0_wp - s)**2 / ramp_time
+            ddr = 60.0_wp * s * (1.0_wp - s) * (1.0_wp - 2.0_wp * s) / ramp_time**2
         end if
     end subroutine start_ramp
 
-    !> Cubic Hermite interpolation with finite-difference slopes; held constant
-    !> outside the table.
-    pure subroutine interpolate_table(times, values, t, q, dq, ddq)
-        real(wp), intent(in) :: times(:), values(:, :)
+    !> Natural cubic spline through the table; held at its end values, at rest,
+    !> outside it.
+    pure subroutine interpolate_table(times, values, curvature, t, q, dq, ddq)
+        real(wp), intent(in) :: times(:), values(:, :), curvature(:, :)
         real(wp), intent(in) :: t
         real(wp), intent(out) :: q(3), dq(3), ddq(3)
         integer :: n, k, lo, hi, mid
-        real(wp) :: span, s, m0(3), m1(3), p0(3), p1(3)
-        real(wp) :: h00, h10, h01, h11, d00, d10, d01, d11, e00, e10, e01, e11
+        real(wp) :: span, a, b
 
         n = size(times)
         dq = 0.0_wp
@@ -128,39 +209,48 @@ contains
         end do
         k = lo
         span = times(k + 1) - times(k)
-        p0 = values(:, k)
-        p1 = values(:, k + 1)
-        m0 = slope(k) * span
-        m1 = slope(k + 1) * span
-        s = (t - times(k)) / span
-        h00 = 2*s**3 - 3*s**2 + 1
-        h10 = s**3 - 2*s**2 + s
-        h01 = -2*s**3 + 3*s**2
-        h11 = s**3 - s**2
-        d00 = 6*s**2 - 6*s
-        d10 = 3*s**2 - 4*s + 1
-        d01 = -6*s**2 + 6*s
-        d11 = 3*s**2 - 2*s
-        e00 = 12*s - 6
-        e10 = 6*s - 4
-        e01 = -12*s + 6
-        e11 = 6*s - 2
-        q = h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1
-        dq = (d00 * p0 + d10 * m0 + d01 * p1 + d11 * m1) / span
-        ddq = (e00 * p0 + e10 * m0 + e01 * p1 + e11 * m1) / span**2
-    contains
-        pure function slope(j) result(m)
-            integer, intent(in) :: j
-            real(wp) :: m(3)
-            if (j == 1) then
-                m = (values(:, 2) - values(:, 1)) / (times(2) - times(1))
-            else if (j == n) then
-                m = (values(:, n) - values(:, n - 1)) / (times(n) - times(n - 1))
-            else
-                m = (values(:, j + 1) - values(:, j - 1)) / (times(j + 1) - times(j - 1))
-            end if
-        end function slope
+        b = (t - times(k)) / span
+        a = 1.0_wp - b
+        q = a * values(:, k) + b * values(:, k + 1) &
+            + ((a**3 - a) * curvature(:, k) + (b**3 - b) * curvature(:, k + 1)) * span**2 / 6.0_wp
+        dq = (values(:, k + 1) - values(:, k)) / span &
+             - (3.0_wp * a * a - 1.0_wp) / 6.0_wp * span * curvature(:, k) &
+             + (3.0_wp * b * b - 1.0_wp) / 6.0_wp * span * curvature(:, k + 1)
+        ddq = a * curvature(:, k) + b * curvature(:, k + 1)
     end subroutine interpolate_table
+
+    !> World position of the body-frame point ref when the body is at q.
+    pure function body_to_world(motion, q, ref) result(world)
+        type(motion_t), intent(in) :: motion
+        real(wp), intent(in) :: q(3), ref(2)
+        real(wp) :: world(2), c, s
+        c = cos(q(3))
+        s = sin(q(3))
+        world(1) = motion%pivot(1) + q(1) + c * (ref(1) - motion%pivot(1)) &
+                   - s * (ref(2) - motion%pivot(2))
+        world(2) = motion%pivot(2) + q(2) + s * (ref(1) - motion%pivot(1)) &
+                   + c * (ref(2) - motion%pivot(2))
+    end function body_to_world
+
+    !> Body-frame coordinates of the world point when the body is at q.
+    pure function world_to_body(motion, q, world) result(ref)
+        type(motion_t), intent(in) :: motion
+        real(wp), intent(in) :: q(3), world(2)
+        real(wp) :: ref(2), c, s, rx, ry
+        c = cos(q(3))
+        s = sin(q(3))
+        rx = world(1) - motion%pivot(1) - q(1)
+        ry = world(2) - motion%pivot(2) - q(2)
+        ref(1) = motion%pivot(1) + c * rx + s * ry
+        ref(2) = motion%pivot(2) - s * rx + c * ry
+    end function world_to_body
+
+    !> World direction of the body-frame direction d when the body is at q.
+    pure function body_direction(q, d) result(world)
+        real(wp), intent(in) :: q(3), d(2)
+        real(wp) :: world(2)
+        world = [cos(q(3)) * d(1) - sin(q(3)) * d(2), sin(q(3)) * d(1) + cos(q(3)) * d(2)]
+    end function body_direction
 
     !> Place every body particle at time t: x = pivot + X + R(theta) (x_ref - pivot),
     !> with the rigid-body velocity and acceleration at that point.

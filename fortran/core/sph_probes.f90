@@ -1,6 +1,8 @@
 !> Probes sampled inside the step loop: pressure at a point (Shepard interpolation
-!> over the fluid), free-surface elevation on a vertical line, extreme fluid
-!> positions in a band (dam-break front, residual column) and the energy budget.
+!> over the fluid), free-surface elevation on a line, extreme fluid positions in a
+!> band (dam-break front, residual column, run-up), the energy budget, and, for a
+!> moving body (a sloshing tank), the same probes fixed in the body's frame, the
+!> load of the fluid on the body, the power it puts in and its own displacement.
 module sph_probes
     use sph_kinds, only: wp
     use sph_kernels, only: kernel_value, kernel_support_factor
@@ -8,12 +10,19 @@ module sph_probes
     use sph_particles, only: particle_state_t
     use sph_cell_list, only: cell_list_t, neighbour_segments, cell_of_point, MAX_SEGMENTS
     use sph_eos, only: tait_elastic_energy
+    use sph_motion, only: motion_t, evaluate_motion, body_to_world, world_to_body, &
+                          body_direction
+    use sph_loads, only: fluid_load
     implicit none
     private
 
-    public :: probe_set_t, sample_probes, probe_kind_is_valid
+    public :: probe_set_t, sample_probes, probe_kind_is_valid, probes_track_energy
     public :: PROBE_PRESSURE, PROBE_ELEVATION, PROBE_MAX_X, PROBE_MAX_Y
     public :: PROBE_KINETIC_ENERGY, PROBE_POTENTIAL_ENERGY, PROBE_ELASTIC_ENERGY
+    public :: PROBE_BODY_PRESSURE, PROBE_BODY_ELEVATION, PROBE_BODY_RUNUP
+    public :: PROBE_LOAD_X, PROBE_LOAD_Y, PROBE_LOAD_MOMENT, PROBE_BODY_POWER
+    public :: PROBE_WORK, PROBE_VISCOUS_DISSIPATION, PROBE_DIFFUSIVE_DISSIPATION
+    public :: PROBE_BODY_X, PROBE_BODY_Y, PROBE_BODY_THETA
 
     integer, parameter :: PROBE_PRESSURE = 1          ! at (x, y)
     integer, parameter :: PROBE_ELEVATION = 2         ! line x, from y up to param
@@ -22,6 +31,25 @@ module sph_probes
     integer, parameter :: PROBE_KINETIC_ENERGY = 5
     integer, parameter :: PROBE_POTENTIAL_ENERGY = 6  ! -sum m g . x
     integer, parameter :: PROBE_ELASTIC_ENERGY = 7    ! sum m e(rho), Tait
+    ! in the body frame: (x, y) and the band are body-frame coordinates
+    integer, parameter :: PROBE_BODY_PRESSURE = 8     ! at the body point (x, y)
+    integer, parameter :: PROBE_BODY_ELEVATION = 9    ! along body-frame up from (x, y), length
+                                                      ! param: distance from (x, y) to the surface
+    integer, parameter :: PROBE_BODY_RUNUP = 10       ! max body-frame y of fluid, body x in
+                                                      ! [x, x + param]
+    ! load of the fluid on the boundary (sph_loads), moment about the moving pivot
+    integer, parameter :: PROBE_LOAD_X = 11
+    integer, parameter :: PROBE_LOAD_Y = 12
+    integer, parameter :: PROBE_LOAD_MOMENT = 13
+    integer, parameter :: PROBE_BODY_POWER = 14       ! power the body puts into the fluid
+    ! time integrals kept by the step loop
+    integer, parameter :: PROBE_WORK = 15             ! of the body power
+    integer, parameter :: PROBE_VISCOUS_DISSIPATION = 16    ! by the artificial viscosity
+    integer, parameter :: PROBE_DIFFUSIVE_DISSIPATION = 17  ! elastic energy removed by the
+                                                            ! density diffusion
+    integer, parameter :: PROBE_BODY_X = 18           ! the body's displacement X, Y, theta
+    integer, parameter :: PROBE_BODY_Y = 19
+    integer, parameter :: PROBE_BODY_THETA = 20
 
     type :: probe_set_t
         integer :: n = 0
@@ -37,46 +65,103 @@ contains
 
     elemental logical function probe_kind_is_valid(kind)
         integer, intent(in) :: kind
-        probe_kind_is_valid = kind >= PROBE_PRESSURE .and. kind <= PROBE_ELASTIC_ENERGY
+        probe_kind_is_valid = kind >= PROBE_PRESSURE .and. kind <= PROBE_BODY_THETA
     end function probe_kind_is_valid
 
-    !> Append one sample of every probe at time t, if the buffer has room.
-    subroutine sample_probes(probes, state, cells, scheme, t)
+    !> Whether the step loop must keep the energy budget's time integrals.
+    pure logical function probes_track_energy(probes)
+        type(probe_set_t), intent(in) :: probes
+        probes_track_energy = .false.
+        if (probes%n > 0) probes_track_energy = any(probes%kind == PROBE_WORK &
+            .or. probes%kind == PROBE_VISCOUS_DISSIPATION &
+            .or. probes%kind == PROBE_DIFFUSIVE_DISSIPATION)
+    end function probes_track_energy
+
+    !> Append one sample of every probe at time t, if the buffer has room. The rates
+    !> (du, dv) must be those of the current state, for the loads; budget holds the
+    !> step loop's work, viscous and diffusive dissipation up to t.
+    subroutine sample_probes(probes, state, cells, scheme, motion, t, budget)
         type(probe_set_t), intent(inout) :: probes
         type(particle_state_t), intent(in) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
-        real(wp), intent(in) :: t
-        integer :: q, sample
+        type(motion_t), intent(in) :: motion
+        real(wp), intent(in) :: t, budget(3)
+        real(wp) :: q(3), dq(3), ddq(3), load(2), moment, position(2), up(2)
+        integer :: k, sample
 
         if (probes%n_samples >= probes%capacity) return
         probes%n_samples = probes%n_samples + 1
         sample = probes%n_samples
         probes%times(sample) = t
-        do q = 1, probes%n
-            probes%values(q, sample) = probe_value(q)
+        call evaluate_motion(motion, t, q, dq, ddq)
+        up = body_direction(q, [0.0_wp, 1.0_wp])
+        if (any(probes%kind == PROBE_LOAD_X .or. probes%kind == PROBE_LOAD_Y &
+                .or. probes%kind == PROBE_LOAD_MOMENT .or. probes%kind == PROBE_BODY_POWER)) &
+            call fluid_load(state, scheme%gravity, motion%pivot + q(1:2), load, moment)
+        do k = 1, probes%n
+            probes%values(k, sample) = probe_value(k)
         end do
 
     contains
 
-        real(wp) function probe_value(q)
-            integer, intent(in) :: q
-            select case (probes%kind(q))
+        real(wp) function probe_value(k)
+            integer, intent(in) :: k
+            select case (probes%kind(k))
             case (PROBE_PRESSURE)
-                probe_value = shepard_pressure(state, cells, scheme, probes%x(q), probes%y(q))
+                probe_value = shepard_pressure(state, cells, scheme, probes%x(k), probes%y(k))
             case (PROBE_ELEVATION)
-                probe_value = surface_elevation(state, cells, scheme, probes%x(q), &
-                                                probes%y(q), probes%param(q))
+                probe_value = probes%y(k) + surface_on_line(state, cells, scheme, &
+                    [probes%x(k), probes%y(k)], [0.0_wp, 1.0_wp], probes%param(k) - probes%y(k))
             case (PROBE_MAX_X)
-                probe_value = band_extreme(state%x, state%y, probes%y(q), probes%param(q))
+                probe_value = band_extreme(state%x, state%y, probes%y(k), probes%param(k))
             case (PROBE_MAX_Y)
-                probe_value = band_extreme(state%y, state%x, probes%x(q), probes%param(q))
+                probe_value = band_extreme(state%y, state%x, probes%x(k), probes%param(k))
             case (PROBE_KINETIC_ENERGY, PROBE_POTENTIAL_ENERGY, PROBE_ELASTIC_ENERGY)
-                probe_value = fluid_energy(probes%kind(q))
+                probe_value = fluid_energy(probes%kind(k))
+            case (PROBE_BODY_PRESSURE)
+                position = body_to_world(motion, q, [probes%x(k), probes%y(k)])
+                probe_value = shepard_pressure(state, cells, scheme, position(1), position(2))
+            case (PROBE_BODY_ELEVATION)
+                probe_value = surface_on_line(state, cells, scheme, &
+                    body_to_world(motion, q, [probes%x(k), probes%y(k)]), up, probes%param(k))
+            case (PROBE_BODY_RUNUP)
+                probe_value = body_band_top(probes%x(k), probes%param(k))
+            case (PROBE_LOAD_X)
+                probe_value = load(1)
+            case (PROBE_LOAD_Y)
+                probe_value = load(2)
+            case (PROBE_LOAD_MOMENT)
+                probe_value = moment
+            case (PROBE_BODY_POWER)
+                probe_value = -(load(1) * dq(1) + load(2) * dq(2) + moment * dq(3))
+            case (PROBE_WORK)
+                probe_value = budget(1)
+            case (PROBE_VISCOUS_DISSIPATION)
+                probe_value = budget(2)
+            case (PROBE_DIFFUSIVE_DISSIPATION)
+                probe_value = budget(3)
+            case (PROBE_BODY_X, PROBE_BODY_Y, PROBE_BODY_THETA)
+                probe_value = q(probes%kind(k) - PROBE_BODY_X + 1)
             case default
                 probe_value = 0.0_wp
             end select
         end function probe_value
+
+        !> Highest body-frame y of fluid whose body-frame x is in [lo, lo + width];
+        !> -huge when the band holds no fluid.
+        real(wp) function body_band_top(lo, width)
+            real(wp), intent(in) :: lo, width
+            real(wp) :: ref(2)
+            integer :: j, i
+            body_band_top = -huge(1.0_wp)
+            do j = 1, state%n_fluid
+                i = state%fluid_index(j)
+                ref = world_to_body(motion, q, [state%x(i), state%y(i)])
+                if (ref(1) >= lo .and. ref(1) <= lo + width) &
+                    body_band_top = max(body_band_top, ref(2))
+            end do
+        end function body_band_top
 
         !> Energy summed over the fluid, without temporaries: the loop may run often.
         real(wp) function fluid_energy(kind)
@@ -157,34 +242,35 @@ contains
         if (sum_vw > 0.0_wp) shepard_pressure = sum_pw / sum_vw
     end function shepard_pressure
 
-    !> Highest point of the line x = px, y in [y_lo, y_hi], where the kernel-summed
-    !> fluid volume fraction sum V_j W reaches 1/2, scanning down in steps of h/4;
-    !> y_lo when the line is dry.
-    real(wp) function surface_elevation(state, cells, scheme, px, y_lo, y_hi)
+    !> On the segment base + s direction, s in [0, length] (direction a unit vector),
+    !> the largest s where the kernel-summed fluid volume fraction sum V_j W reaches
+    !> 1/2, scanning down from s = length in steps of h/4; 0 when the line is dry.
+    real(wp) function surface_on_line(state, cells, scheme, base, direction, length)
         type(particle_state_t), intent(in) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
-        real(wp), intent(in) :: px, y_lo, y_hi
-        real(wp) :: step, y, fraction, fraction_above, sum_pw
+        real(wp), intent(in) :: base(2), direction(2), length
+        real(wp) :: step, s, fraction, fraction_above, sum_pw
         step = 0.25_wp * scheme%h
-        y = y_hi
+        s = length
         fraction_above = 0.0_wp
-        surface_elevation = y_lo
-        do while (y >= y_lo)
-            call kernel_sums(state, cells, scheme, px, y, sum_pw, fraction)
+        surface_on_line = 0.0_wp
+        do while (s >= 0.0_wp)
+            call kernel_sums(state, cells, scheme, base(1) + s * direction(1), &
+                             base(2) + s * direction(2), sum_pw, fraction)
             if (fraction >= 0.5_wp) then
                 ! linear interpolation between this point and the one above it
-                if (y < y_hi) then
-                    surface_elevation = y + step * (fraction - 0.5_wp) &
+                if (s < length) then
+                    surface_on_line = s + step * (fraction - 0.5_wp) &
                         / max(fraction - fraction_above, tiny(1.0_wp))
                 else
-                    surface_elevation = y
+                    surface_on_line = s
                 end if
                 return
             end if
             fraction_above = fraction
-            y = y - step
+            s = s - step
         end do
-    end function surface_elevation
+    end function surface_on_line
 
 end module sph_probes

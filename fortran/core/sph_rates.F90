@@ -18,22 +18,27 @@ module sph_rates
 
 contains
 
-    !> Fill du, dv, drho of every fluid particle; return max |du/dt| for the time step.
-    subroutine compute_rates(state, cells, scheme, max_acceleration)
+    !> Fill du, dv, drho of every fluid particle; return max |du/dt| for the time step
+    !> and, if asked, the rates at which the artificial viscosity and the density
+    !> diffusion take energy out of the fluid (zero for a term that is off).
+    subroutine compute_rates(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
+        real(wp), intent(out), optional :: dissipation(2)
+        real(wp) :: rates(2)
 
         call update_fluid_pressure(state, scheme)
         select case (scheme%kernel)
         case (KERNEL_CUBIC_SPLINE)
-            call rates_cubic_spline(state, cells, scheme, max_acceleration)
+            call rates_cubic_spline(state, cells, scheme, max_acceleration, rates)
         case (KERNEL_QUINTIC_SPLINE)
-            call rates_quintic_spline(state, cells, scheme, max_acceleration)
+            call rates_quintic_spline(state, cells, scheme, max_acceleration, rates)
         case default
-            call rates_wendland_c2(state, cells, scheme, max_acceleration)
+            call rates_wendland_c2(state, cells, scheme, max_acceleration, rates)
         end select
+        if (present(dissipation)) dissipation = rates
     end subroutine compute_rates
 
     !> Pressure of every particle consistent with the current state: the fluid's from

@@ -150,11 +150,11 @@
         !$omp end parallel do
     end subroutine GRADIENT_NAME
 
-    subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration)
+    subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
-        real(wp), intent(out) :: max_acceleration
+        real(wp), intent(out) :: max_acceleration, dissipation(2)
         logical :: with_av
 
         if (state%n_boundary > 0) call BOUNDARY_NAME(state, cells, scheme)
@@ -163,21 +163,21 @@
         select case (scheme%diffusion)
         case (DIFFUSION_MOLTENI)
             if (with_av) then
-                call RATES_AV_MOLTENI(state, cells, scheme, max_acceleration)
+                call RATES_AV_MOLTENI(state, cells, scheme, max_acceleration, dissipation)
             else
-                call RATES_MOLTENI(state, cells, scheme, max_acceleration)
+                call RATES_MOLTENI(state, cells, scheme, max_acceleration, dissipation)
             end if
         case (DIFFUSION_ANTUONO)
             if (with_av) then
-                call RATES_AV_ANTUONO(state, cells, scheme, max_acceleration)
+                call RATES_AV_ANTUONO(state, cells, scheme, max_acceleration, dissipation)
             else
-                call RATES_ANTUONO(state, cells, scheme, max_acceleration)
+                call RATES_ANTUONO(state, cells, scheme, max_acceleration, dissipation)
             end if
         case default
             if (with_av) then
-                call RATES_AV(state, cells, scheme, max_acceleration)
+                call RATES_AV(state, cells, scheme, max_acceleration, dissipation)
             else
-                call RATES_PLAIN(state, cells, scheme, max_acceleration)
+                call RATES_PLAIN(state, cells, scheme, max_acceleration, dissipation)
             end if
         end select
     end subroutine DISPATCH_NAME

@@ -2,13 +2,20 @@
 ! in, artificial viscosity and density diffusion. Set before including:
 !   RATES_NAME, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR, WITH_AV (0/1),
 !   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono).
-! Terms compiled out cost nothing: no flag is tested inside the loop.
+! Terms compiled out cost nothing: no flag is tested inside the loop. Each stabilising
+! term also sums what it takes out of the fluid's energy (compiled out with it):
+!   viscous:   - sum over pairs of the viscous pair force times the pair's relative
+!              velocity (fluid pairs once, fluid-boundary pairs with the wall's own
+!              velocity), so that the power of the boundary's viscous force is left
+!              to the work of the boundary;
+!   diffusive: - sum_i V_i p_i / rho_i D_i, the elastic energy the diffusion removes.
 
-    subroutine RATES_NAME(state, cells, scheme, max_acceleration)
+    subroutine RATES_NAME(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
+        real(wp), intent(out) :: dissipation(2)       ! viscous, diffusive [W per unit width]
 
         ! the fields go in as explicit-shape arrays: read through the derived type, the
         ! pair loop reloaded every array descriptor per pair (registers run short)
@@ -16,28 +23,30 @@
                        state%u, state%v, state%rho, state%p, state%volume, &
                        state%u_viscous, state%v_viscous, state%fluid_weight, &
                        state%grad_rho_x, state%grad_rho_y, state%du, state%dv, state%drho, &
-                       max_acceleration)
+                       max_acceleration, dissipation)
 
     contains
 
         subroutine pair_loop(n, n_fluid, fluid_index, x, y, u, v, rho, p, volume, &
                              u_viscous, v_viscous, fluid_weight, grad_rho_x, grad_rho_y, &
-                             du, dv, drho, max_acceleration)
+                             du, dv, drho, max_acceleration, dissipation)
             integer, intent(in) :: n, n_fluid, fluid_index(n_fluid)
             real(wp), intent(in) :: x(n), y(n), u(n), v(n), rho(n), p(n), volume(n)
             real(wp), intent(in) :: u_viscous(n), v_viscous(n), fluid_weight(n)
             real(wp), intent(in) :: grad_rho_x(n), grad_rho_y(n)
             real(wp), intent(inout) :: du(n), dv(n), drho(n)
-            real(wp), intent(out) :: max_acceleration
+            real(wp), intent(out) :: max_acceleration, dissipation(2)
+            real(wp) :: viscous_rate, diffusive_rate
             integer :: k, i, j, s, n_segments, segments_cell
             integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
             real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
             real(wp) :: h, h_inv, gradient_norm, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
-            real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij
+            real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij, div_ij
             real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
             real(wp) :: av_coeff, diff_coeff
 #if WITH_AV
             real(wp) :: sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous
+            real(wp) :: sum_av_power
 #endif
 #if DIFFUSION_FORM > 0
             real(wp) :: sum_diffusion, pair_diffusion
@@ -53,6 +62,8 @@
             av_coeff = scheme%alpha * h * scheme%c0 * scheme%rho0
             diff_coeff = scheme%delta * h * scheme%c0
             max_acceleration = 0.0_wp
+            viscous_rate = 0.0_wp
+            diffusive_rate = 0.0_wp
 
             segments_cell = 0
             !$omp parallel do default(none) schedule(dynamic, 64) &
@@ -62,9 +73,10 @@
             !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
             !$omp firstprivate(segments_cell) &
             !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
-            !$omp private(du_ij, dv_ij, p_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
+            !$omp private(du_ij, dv_ij, p_ij, div_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
 #if WITH_AV
             !$omp private(sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous) &
+            !$omp private(sum_av_power) &
 #endif
 #if DIFFUSION_FORM > 0
             !$omp private(sum_diffusion, pair_diffusion) &
@@ -72,7 +84,7 @@
 #if DIFFUSION_FORM == 2
             !$omp private(grad_x_i, grad_y_i) &
 #endif
-            !$omp reduction(max: max_acceleration)
+            !$omp reduction(max: max_acceleration) reduction(+: viscous_rate, diffusive_rate)
             do k = 1, n_fluid
                 i = fluid_index(k)
                 xi = x(i)
@@ -87,6 +99,7 @@
 #if WITH_AV
                 sum_avx = 0.0_wp
                 sum_avy = 0.0_wp
+                sum_av_power = 0.0_wp
                 u_i_viscous = u_viscous(i)
                 v_i_viscous = v_viscous(i)
 #endif
@@ -116,7 +129,8 @@
                         gy = f * dy
                         du_ij = u(j) - ui
                         dv_ij = v(j) - vi
-                        sum_div = sum_div + du_ij * gx + dv_ij * gy
+                        div_ij = du_ij * gx + dv_ij * gy
+                        sum_div = sum_div + div_ij
                         p_ij = p(j) + p_i
                         sum_px = sum_px + p_ij * gx
                         sum_py = sum_py + p_ij * gy
@@ -127,6 +141,9 @@
                                            + (v_viscous(j) - v_i_viscous) * dy) / r2
                         sum_avx = sum_avx + pair_viscosity * gx
                         sum_avy = sum_avy + pair_viscosity * gy
+                        ! a fluid pair is met from both ends: half of it here
+                        sum_av_power = sum_av_power &
+                            + (1.0_wp - 0.5_wp * fluid_weight(j)) * pair_viscosity * div_ij
 #endif
 #if DIFFUSION_FORM > 0
                         ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients];
@@ -148,11 +165,14 @@
 #if WITH_AV
                 acc_x = acc_x + av_coeff / rhoi * sum_avx
                 acc_y = acc_y + av_coeff / rhoi * sum_avy
+                viscous_rate = viscous_rate + av_coeff * volume(i) * sum_av_power
 #endif
                 du(i) = acc_x
                 dv(i) = acc_y
 #if DIFFUSION_FORM > 0
                 drho(i) = -rhoi * sum_div + diff_coeff * sum_diffusion
+                diffusive_rate = diffusive_rate &
+                    - volume(i) * p_i / rhoi * diff_coeff * sum_diffusion
 #else
                 drho(i) = -rhoi * sum_div
 #endif
@@ -160,6 +180,7 @@
             end do
             !$omp end parallel do
             max_acceleration = sqrt(max_acceleration)
+            dissipation = [viscous_rate, diffusive_rate]
         end subroutine pair_loop
 
     end subroutine RATES_NAME

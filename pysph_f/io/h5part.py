@@ -39,8 +39,8 @@ import h5py
 import numpy as np
 
 from ..particles import FLUID, ParticleSet
-from ..probes import (ELASTIC, ELEVATION, KINETIC, MAX_X, MAX_Y, POTENTIAL, PRESSURE,
-                      ProbeSeries)
+from ..probes import KIND_NAMES as PROBE_KIND_NAMES
+from ..probes import ProbeSeries
 
 FIELDS = ("x", "y", "u", "v", "rho", "p", "m", "id", "kind")
 #: always written: geometry and identity, without which no reader can use a step
@@ -48,9 +48,6 @@ REQUIRED_FIELDS = ("x", "y", "id", "kind")
 STEP_PREFIX = "Step#"
 VECTOR_GROUP = "vectors"
 PROBE_GROUP = "probes"
-PROBE_KIND_NAMES = {PRESSURE: "pressure", ELEVATION: "elevation", MAX_X: "front",
-                    MAX_Y: "column_height", KINETIC: "kinetic_energy",
-                    POTENTIAL: "potential_energy", ELASTIC: "elastic_energy"}
 
 
 def _open(path: Path, mode: str) -> h5py.File:
