@@ -18,6 +18,7 @@ core_templates = files(
   'fortran/core/sph_kernel_functions.inc',
   'fortran/core/sph_rates_kernel_passes.inc',
   'fortran/core/sph_rates_loop.inc',
+  'fortran/core/sph_rates_loop_set.inc',
   'fortran/core/sph_rates_undefine.inc',
 )
 templated_sources = []

@@ -1,7 +1,8 @@
 !> One evaluation of the SPH rates f(q) (SPEC section 2): fluid pressure from the
 !> equation of state, boundary extrapolation, the renormalised density gradient when
 !> the Antuono diffusion needs it, then one fused pair loop. The pair loop exists in
-!> one compiled variant per kernel and per set of switched-on terms.
+!> one compiled variant per kernel and per set of switched-on terms, and again with
+!> the energy accounting of the stabilising terms (for the energy budget only).
 module sph_rates
     use sph_kinds, only: wp
     use sph_kernels, only: KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE, KERNEL_QUINTIC_SPLINE
@@ -27,18 +28,16 @@ contains
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
         real(wp), intent(out), optional :: dissipation(2)
-        real(wp) :: rates(2)
 
         call update_fluid_pressure(state, scheme)
         select case (scheme%kernel)
         case (KERNEL_CUBIC_SPLINE)
-            call rates_cubic_spline(state, cells, scheme, max_acceleration, rates)
+            call rates_cubic_spline(state, cells, scheme, max_acceleration, dissipation)
         case (KERNEL_QUINTIC_SPLINE)
-            call rates_quintic_spline(state, cells, scheme, max_acceleration, rates)
+            call rates_quintic_spline(state, cells, scheme, max_acceleration, dissipation)
         case default
-            call rates_wendland_c2(state, cells, scheme, max_acceleration, rates)
+            call rates_wendland_c2(state, cells, scheme, max_acceleration, dissipation)
         end select
-        if (present(dissipation)) dissipation = rates
     end subroutine compute_rates
 
     !> Pressure of every particle consistent with the current state: the fluid's from
@@ -90,6 +89,11 @@ contains
 #define RATES_AV_MOLTENI rates_wendland_c2_av_molteni
 #define RATES_ANTUONO rates_wendland_c2_antuono
 #define RATES_AV_ANTUONO rates_wendland_c2_av_antuono
+#define RATES_AV_ENERGY rates_wendland_c2_av_energy
+#define RATES_MOLTENI_ENERGY rates_wendland_c2_molteni_energy
+#define RATES_AV_MOLTENI_ENERGY rates_wendland_c2_av_molteni_energy
+#define RATES_ANTUONO_ENERGY rates_wendland_c2_antuono_energy
+#define RATES_AV_ANTUONO_ENERGY rates_wendland_c2_av_antuono_energy
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 
@@ -106,6 +110,11 @@ contains
 #define RATES_AV_MOLTENI rates_cubic_spline_av_molteni
 #define RATES_ANTUONO rates_cubic_spline_antuono
 #define RATES_AV_ANTUONO rates_cubic_spline_av_antuono
+#define RATES_AV_ENERGY rates_cubic_spline_av_energy
+#define RATES_MOLTENI_ENERGY rates_cubic_spline_molteni_energy
+#define RATES_AV_MOLTENI_ENERGY rates_cubic_spline_av_molteni_energy
+#define RATES_ANTUONO_ENERGY rates_cubic_spline_antuono_energy
+#define RATES_AV_ANTUONO_ENERGY rates_cubic_spline_av_antuono_energy
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 
@@ -122,6 +131,11 @@ contains
 #define RATES_AV_MOLTENI rates_quintic_spline_av_molteni
 #define RATES_ANTUONO rates_quintic_spline_antuono
 #define RATES_AV_ANTUONO rates_quintic_spline_av_antuono
+#define RATES_AV_ENERGY rates_quintic_spline_av_energy
+#define RATES_MOLTENI_ENERGY rates_quintic_spline_molteni_energy
+#define RATES_AV_MOLTENI_ENERGY rates_quintic_spline_av_molteni_energy
+#define RATES_ANTUONO_ENERGY rates_quintic_spline_antuono_energy
+#define RATES_AV_ANTUONO_ENERGY rates_quintic_spline_av_antuono_energy
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 

@@ -1,6 +1,7 @@
 ! The passes of one rate evaluation that evaluate the kernel per pair, for one kernel.
 ! Set before including: KERNEL_SHAPE, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR and the
-! names BOUNDARY_NAME, GRADIENT_NAME, DISPATCH_NAME and the six RATES_* names.
+! names BOUNDARY_NAME, GRADIENT_NAME, DISPATCH_NAME and the twelve RATES_* names (six sets of
+! terms, each without and with the energy accounting).
 
     !> Adami, Hu & Adams (2012): boundary pressure extrapolated from the fluid,
     !> p_w = [sum p_f W + (g - a_w) . sum rho_f (x_w - x_f) W] / sum W, and the
@@ -150,71 +151,91 @@
         !$omp end parallel do
     end subroutine GRADIENT_NAME
 
+    !> The pair loop compiled for the scheme's terms; with `dissipation` present, the
+    !> one that also sums the energy each stabilising term takes out.
     subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
-        real(wp), intent(out) :: max_acceleration, dissipation(2)
+        real(wp), intent(out) :: max_acceleration
+        real(wp), intent(out), optional :: dissipation(2)
         logical :: with_av
 
         if (state%n_boundary > 0) call BOUNDARY_NAME(state, cells, scheme)
         if (scheme%diffusion == DIFFUSION_ANTUONO) call GRADIENT_NAME(state, cells, scheme)
         with_av = scheme%alpha > 0.0_wp
+        if (present(dissipation)) then
+            select case (scheme%diffusion)
+            case (DIFFUSION_MOLTENI)
+                if (with_av) then
+                    call RATES_AV_MOLTENI_ENERGY(state, cells, scheme, max_acceleration, dissipation)
+                else
+                    call RATES_MOLTENI_ENERGY(state, cells, scheme, max_acceleration, dissipation)
+                end if
+            case (DIFFUSION_ANTUONO)
+                if (with_av) then
+                    call RATES_AV_ANTUONO_ENERGY(state, cells, scheme, max_acceleration, dissipation)
+                else
+                    call RATES_ANTUONO_ENERGY(state, cells, scheme, max_acceleration, dissipation)
+                end if
+            case default
+                if (with_av) then
+                    call RATES_AV_ENERGY(state, cells, scheme, max_acceleration, dissipation)
+                else
+                    dissipation = 0.0_wp
+                    call RATES_PLAIN(state, cells, scheme, max_acceleration)
+                end if
+            end select
+            return
+        end if
         select case (scheme%diffusion)
         case (DIFFUSION_MOLTENI)
             if (with_av) then
-                call RATES_AV_MOLTENI(state, cells, scheme, max_acceleration, dissipation)
+                call RATES_AV_MOLTENI(state, cells, scheme, max_acceleration)
             else
-                call RATES_MOLTENI(state, cells, scheme, max_acceleration, dissipation)
+                call RATES_MOLTENI(state, cells, scheme, max_acceleration)
             end if
         case (DIFFUSION_ANTUONO)
             if (with_av) then
-                call RATES_AV_ANTUONO(state, cells, scheme, max_acceleration, dissipation)
+                call RATES_AV_ANTUONO(state, cells, scheme, max_acceleration)
             else
-                call RATES_ANTUONO(state, cells, scheme, max_acceleration, dissipation)
+                call RATES_ANTUONO(state, cells, scheme, max_acceleration)
             end if
         case default
             if (with_av) then
-                call RATES_AV(state, cells, scheme, max_acceleration, dissipation)
+                call RATES_AV(state, cells, scheme, max_acceleration)
             else
-                call RATES_PLAIN(state, cells, scheme, max_acceleration, dissipation)
+                call RATES_PLAIN(state, cells, scheme, max_acceleration)
             end if
         end select
     end subroutine DISPATCH_NAME
 
-#define WITH_AV 0
-#define DIFFUSION_FORM 0
-#define RATES_NAME RATES_PLAIN
-#include "sph_rates_loop.inc"
-#undef RATES_NAME
-#undef WITH_AV
-#define WITH_AV 1
-#define RATES_NAME RATES_AV
-#include "sph_rates_loop.inc"
-#undef RATES_NAME
-#undef WITH_AV
-#undef DIFFUSION_FORM
-#define DIFFUSION_FORM 1
-#define WITH_AV 0
-#define RATES_NAME RATES_MOLTENI
-#include "sph_rates_loop.inc"
-#undef RATES_NAME
-#undef WITH_AV
-#define WITH_AV 1
-#define RATES_NAME RATES_AV_MOLTENI
-#include "sph_rates_loop.inc"
-#undef RATES_NAME
-#undef WITH_AV
-#undef DIFFUSION_FORM
-#define DIFFUSION_FORM 2
-#define WITH_AV 0
-#define RATES_NAME RATES_ANTUONO
-#include "sph_rates_loop.inc"
-#undef RATES_NAME
-#undef WITH_AV
-#define WITH_AV 1
-#define RATES_NAME RATES_AV_ANTUONO
-#include "sph_rates_loop.inc"
-#undef RATES_NAME
-#undef WITH_AV
-#undef DIFFUSION_FORM
+#define ENERGY 0
+#define SET_PLAIN RATES_PLAIN
+#define SET_AV RATES_AV
+#define SET_MOLTENI RATES_MOLTENI
+#define SET_AV_MOLTENI RATES_AV_MOLTENI
+#define SET_ANTUONO RATES_ANTUONO
+#define SET_AV_ANTUONO RATES_AV_ANTUONO
+#include "sph_rates_loop_set.inc"
+#undef SET_PLAIN
+#undef SET_AV
+#undef SET_MOLTENI
+#undef SET_AV_MOLTENI
+#undef SET_ANTUONO
+#undef SET_AV_ANTUONO
+#undef ENERGY
+! the energy set has no plain loop: without either term there is nothing to sum
+#define ENERGY 1
+#define SET_AV RATES_AV_ENERGY
+#define SET_MOLTENI RATES_MOLTENI_ENERGY
+#define SET_AV_MOLTENI RATES_AV_MOLTENI_ENERGY
+#define SET_ANTUONO RATES_ANTUONO_ENERGY
+#define SET_AV_ANTUONO RATES_AV_ANTUONO_ENERGY
+#include "sph_rates_loop_set.inc"
+#undef SET_AV
+#undef SET_MOLTENI
+#undef SET_AV_MOLTENI
+#undef SET_ANTUONO
+#undef SET_AV_ANTUONO
+#undef ENERGY

@@ -1,21 +1,30 @@
 ! One instantiation of the fused rate loop: continuity, momentum and, when compiled
 ! in, artificial viscosity and density diffusion. Set before including:
 !   RATES_NAME, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR, WITH_AV (0/1),
-!   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono).
-! Terms compiled out cost nothing: no flag is tested inside the loop. Each stabilising
-! term also sums what it takes out of the fluid's energy (compiled out with it):
+!   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono), ENERGY (0/1).
+! Terms compiled out cost nothing: no flag is tested inside the loop. With ENERGY 1
+! (the energy budget: an extra argument) each stabilising term also sums what it takes
+! out of the fluid's energy:
 !   viscous:   - sum over pairs of the viscous pair force times the pair's relative
 !              velocity (fluid pairs once, fluid-boundary pairs with the wall's own
 !              velocity), so that the power of the boundary's viscous force is left
 !              to the work of the boundary;
 !   diffusive: - sum_i V_i p_i / rho_i D_i, the elastic energy the diffusion removes.
 
+#if ENERGY
     subroutine RATES_NAME(state, cells, scheme, max_acceleration, dissipation)
+#else
+    subroutine RATES_NAME(state, cells, scheme, max_acceleration)
+#endif
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
+#if ENERGY
         real(wp), intent(out) :: dissipation(2)       ! viscous, diffusive [W per unit width]
+#else
+        real(wp) :: dissipation(2)
+#endif
 
         ! the fields go in as explicit-shape arrays: read through the derived type, the
         ! pair loop reloaded every array descriptor per pair (registers run short)
@@ -46,6 +55,8 @@
             real(wp) :: av_coeff, diff_coeff
 #if WITH_AV
             real(wp) :: sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous
+#endif
+#if WITH_AV && ENERGY
             real(wp) :: sum_av_power
 #endif
 #if DIFFUSION_FORM > 0
@@ -76,6 +87,8 @@
             !$omp private(du_ij, dv_ij, p_ij, div_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
 #if WITH_AV
             !$omp private(sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous) &
+#endif
+#if WITH_AV && ENERGY
             !$omp private(sum_av_power) &
 #endif
 #if DIFFUSION_FORM > 0
@@ -84,7 +97,10 @@
 #if DIFFUSION_FORM == 2
             !$omp private(grad_x_i, grad_y_i) &
 #endif
-            !$omp reduction(max: max_acceleration) reduction(+: viscous_rate, diffusive_rate)
+#if ENERGY
+            !$omp reduction(+: viscous_rate, diffusive_rate) &
+#endif
+            !$omp reduction(max: max_acceleration)
             do k = 1, n_fluid
                 i = fluid_index(k)
                 xi = x(i)
@@ -99,12 +115,14 @@
 #if WITH_AV
                 sum_avx = 0.0_wp
                 sum_avy = 0.0_wp
-                sum_av_power = 0.0_wp
                 u_i_viscous = u_viscous(i)
                 v_i_viscous = v_viscous(i)
 #endif
 #if DIFFUSION_FORM > 0
                 sum_diffusion = 0.0_wp
+#endif
+#if WITH_AV && ENERGY
+                sum_av_power = 0.0_wp
 #endif
 #if DIFFUSION_FORM == 2
                 grad_x_i = grad_rho_x(i)
@@ -141,6 +159,8 @@
                                            + (v_viscous(j) - v_i_viscous) * dy) / r2
                         sum_avx = sum_avx + pair_viscosity * gx
                         sum_avy = sum_avy + pair_viscosity * gy
+#endif
+#if WITH_AV && ENERGY
                         ! a fluid pair is met from both ends: half of it here
                         sum_av_power = sum_av_power &
                             + (1.0_wp - 0.5_wp * fluid_weight(j)) * pair_viscosity * div_ij
@@ -165,14 +185,18 @@
 #if WITH_AV
                 acc_x = acc_x + av_coeff / rhoi * sum_avx
                 acc_y = acc_y + av_coeff / rhoi * sum_avy
+#endif
+#if WITH_AV && ENERGY
                 viscous_rate = viscous_rate + av_coeff * volume(i) * sum_av_power
 #endif
                 du(i) = acc_x
                 dv(i) = acc_y
 #if DIFFUSION_FORM > 0
                 drho(i) = -rhoi * sum_div + diff_coeff * sum_diffusion
+#if ENERGY
                 diffusive_rate = diffusive_rate &
                     - volume(i) * p_i / rhoi * diff_coeff * sum_diffusion
+#endif
 #else
                 drho(i) = -rhoi * sum_div
 #endif

@@ -10,7 +10,8 @@ program test_driver
     use sph_cell_list, only: cell_list_t, allocate_cell_list
     use sph_scheme, only: scheme_t, DIFFUSION_ANTUONO, STATUS_OK
     use sph_motion, only: motion_t
-    use sph_probes, only: probe_set_t
+    use sph_probes, only: probe_set_t, PROBE_KINETIC_ENERGY, PROBE_ELASTIC_ENERGY, &
+                          PROBE_VISCOUS_DISSIPATION, PROBE_DIFFUSIVE_DISSIPATION
     use sph_integrator, only: run_clock_t, run_report_t, advance_to
     implicit none
 
@@ -25,6 +26,7 @@ program test_driver
     call collect_neighbour_search()
     call collect_equation_of_state()
     call collect_periodic_conservation()
+    call collect_energy_budget()
 
     write (*, '(i0, " passed, ", i0, " failed")') n_passed, n_failed
     if (n_failed > 0) error stop 1
@@ -213,6 +215,74 @@ contains
                    abs(sum(state%m) - mass0))
         call check(drift < 1.0e-12_wp, 'linear momentum conserved', drift)
     end subroutine collect_periodic_conservation
+
+    !> The same periodic box: no boundary, so the fluid's energy changes only by what
+    !> the artificial viscosity and the density diffusion take out, each summed from
+    !> its own term in the pair loop; the balance must close to the time-stepping error.
+    subroutine collect_energy_budget()
+        integer, parameter :: side = 30, n = side * side
+        real(wp), parameter :: dx = 1.0_wp / side
+        type(particle_state_t) :: state
+        type(cell_list_t) :: cells
+        type(scheme_t) :: scheme
+        type(motion_t) :: motion
+        type(probe_set_t) :: probes
+        type(run_clock_t) :: clock
+        type(run_report_t) :: report
+        real(wp) :: jitter(n, 4), energy(2), change, dissipated, residual
+        integer :: i, j, k, status
+
+        print '(a)', 'integrator: energy budget in a periodic box (AV + Antuono diffusion)'
+        call random_seed_fixed()
+        call random_number(jitter)
+        call allocate_state(state, n)
+        do j = 1, side
+            do i = 1, side
+                k = i + side * (j - 1)
+                state%x(k) = (i - 0.5_wp + 0.2_wp * (jitter(k, 1) - 0.5_wp)) * dx
+                state%y(k) = (j - 0.5_wp + 0.2_wp * (jitter(k, 2) - 0.5_wp)) * dx
+            end do
+        end do
+        state%u = 0.5_wp * (jitter(:, 3) - 0.5_wp)
+        state%v = 0.5_wp * (jitter(:, 4) - 0.5_wp)
+        state%rho = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
+        state%m = 1000.0_wp * dx * dx
+        state%x_ref = 0.0_wp
+        state%y_ref = 0.0_wp
+        state%normal_ref_x = 0.0_wp
+        state%normal_ref_y = 0.0_wp
+        state%normal_x = 0.0_wp
+        state%normal_y = 0.0_wp
+        state%kind = KIND_FLUID
+        state%id = [(k, k = 0, n - 1)]
+        scheme%h = 1.5_wp * dx
+        scheme%c0 = 10.0_wp
+        scheme%gravity = 0.0_wp
+        scheme%alpha = 0.05_wp
+        scheme%diffusion = DIFFUSION_ANTUONO
+        call allocate_cell_list(cells, n, 2.0_wp * scheme%h, &
+                                [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
+        probes%n = 4
+        probes%kind = [PROBE_KINETIC_ENERGY, PROBE_ELASTIC_ENERGY, PROBE_VISCOUS_DISSIPATION, &
+                       PROBE_DIFFUSIVE_DISSIPATION]
+        probes%x = [0.0_wp, 0.0_wp, 0.0_wp, 0.0_wp]
+        probes%y = probes%x
+        probes%param = probes%x
+        probes%interval = 0.1_wp
+        probes%capacity = 2
+        allocate (probes%times(2), probes%values(4, 2))
+        call advance_to(state, cells, scheme, motion, probes, clock, 0.1_wp, report)
+        energy = probes%values(1, :) + probes%values(2, :)
+        change = energy(2) - energy(1)
+        dissipated = sum(probes%values(3:4, 2))
+        residual = abs(change + dissipated) / abs(change)
+        call check(report%status == STATUS_OK .and. probes%n_samples == 2, 'run completes', &
+                   real(report%n_steps, wp))
+        call check(probes%values(3, 2) > 0.0_wp, 'artificial viscosity dissipates', &
+                   probes%values(3, 2))
+        call check(change < 0.0_wp .and. residual < 1.0e-3_wp, &
+                   'energy change = - (viscous + diffusive dissipation)', residual)
+    end subroutine collect_energy_budget
 
     subroutine random_seed_fixed()
         integer :: n_seed
