@@ -297,18 +297,19 @@ def case_from_document(document: dict, default_name: str) -> Case:
         probe_interval=_positive("run.probe_interval", coerce("run.probe_interval", run_table.get(
             "probe_interval", scene.default_probe_interval), float)))
 
-    output = _output_settings(document.get("output", {}), run.t_end)
+    output = _output_settings(document.get("output", {}), run.t_end,
+                              scene.default_output_interval)
     description = case_table.get("description", scene_class.description)
     return Case(name=name, description=description, scene=scene, run=run, output=output,
                 warnings=list(scene.warnings()))
 
 
-def _output_settings(table: dict, t_end: float) -> OutputSettings:
+def _output_settings(table: dict, t_end: float, scene_interval: float | None) -> OutputSettings:
     known = [f.name for f in dataclasses.fields(OutputSettings)]
     _check_keys("output", table, known)
     hints = typing.get_type_hints(OutputSettings)
     values = {key: coerce(f"output.{key}", value, hints[key]) for key, value in table.items()}
-    values.setdefault("interval", t_end / DEFAULT_SNAPSHOTS)
+    values.setdefault("interval", scene_interval or t_end / DEFAULT_SNAPSHOTS)
     _positive("output.interval", values["interval"])
     fields = values.get("fields", FIELDS)
     for name in fields:

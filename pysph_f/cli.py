@@ -80,7 +80,7 @@ def _parser() -> argparse.ArgumentParser:
                              "(about 40 minutes on 2 cores)")
     bench.set_defaults(preset="quick")
     bench.add_argument("--measure", dest="measures", action="append",
-                       choices=["hydrostatic", "front", "pressure"],
+                       choices=["hydrostatic", "front", "pressure", "sloshing"],
                        help="only this measure (repeatable)")
     bench.add_argument("--variant", dest="variants", action="append",
                        help="only this scheme variant of the preset (repeatable; names in "

@@ -122,9 +122,12 @@ class HarmonicMotion(Motion):
 
     @classmethod
     def sway(cls, amplitude: float, period: float, ramp_time: float = 0.0,
-             ramp_shape: str = "smoothstep") -> "HarmonicMotion":
+             ramp_shape: str = "smoothstep",
+             pivot: tuple[float, float] = (0.0, 0.0)) -> "HarmonicMotion":
+        """Horizontal motion; ``pivot`` only sets the point that the loads' moment is
+        taken about (it moves with the body)."""
         return cls(amplitude=(amplitude, 0.0, 0.0), period=(period, 1.0, 1.0),
-                   ramp_time=ramp_time, ramp_shape=ramp_shape)
+                   pivot=pivot, ramp_time=ramp_time, ramp_shape=ramp_shape)
 
     @classmethod
     def roll(cls, amplitude_rad: float, period: float, pivot: tuple[float, float],

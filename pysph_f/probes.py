@@ -16,6 +16,7 @@ BODY_PRESSURE, BODY_ELEVATION, BODY_RUNUP = range(8, 11)
 LOAD_X, LOAD_Y, LOAD_MOMENT, BODY_POWER = range(11, 15)
 WORK, VISCOUS_DISSIPATION, DIFFUSIVE_DISSIPATION = range(15, 18)
 BODY_X, BODY_Y, BODY_THETA = range(18, 21)
+WALL_WORK = 21
 
 #: kinds whose value comes from the fluid's momentum balance (sph_loads.f90)
 LOAD_PROBE_KINDS = {LOAD_X, LOAD_Y, LOAD_MOMENT, BODY_POWER, WORK}
@@ -28,7 +29,7 @@ KIND_NAMES = {PRESSURE: "pressure", ELEVATION: "elevation", MAX_X: "front",
               LOAD_MOMENT: "load_moment", BODY_POWER: "body_power", WORK: "work",
               VISCOUS_DISSIPATION: "viscous_dissipation",
               DIFFUSIVE_DISSIPATION: "diffusive_dissipation", BODY_X: "body_x",
-              BODY_Y: "body_y", BODY_THETA: "body_theta"}
+              BODY_Y: "body_y", BODY_THETA: "body_theta", WALL_WORK: "wall_work"}
 
 
 @dataclass(frozen=True)
@@ -72,9 +73,12 @@ class Probe:
     @classmethod
     def dissipation(cls) -> list["Probe"]:
         """Energy taken out of the fluid since t = 0 by the artificial viscosity and by
-        the density diffusion, each summed from its own term in the pair loop [J/m]."""
+        the density diffusion, each summed from its own term in the pair loop, and the
+        work of the wall condition: the boundary particles' pressure acting on the
+        fluid's motion relative to them, which a physical wall does not do [J/m]."""
         return [cls("viscous_dissipation", VISCOUS_DISSIPATION, unit="J/m"),
-                cls("diffusive_dissipation", DIFFUSIVE_DISSIPATION, unit="J/m")]
+                cls("diffusive_dissipation", DIFFUSIVE_DISSIPATION, unit="J/m"),
+                cls("wall_work", WALL_WORK, unit="J/m")]
 
     # --- fixed to the moving body (x, y in its frame) -------------------------------
 

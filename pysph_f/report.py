@@ -31,6 +31,8 @@ def case_listing() -> str:
                   f"    {case.description}",
                   f"    scene:  {_parameters(resolved['scene'])}",
                   f"    scheme: {_parameters(scheme) if scheme else 'defaults'}",
+                  *([f"    derived: {_parameters(case.scene.highlights())}"]
+                    if case.scene.highlights() else []),
                   f"    run:    t_end={case.run.t_end:.4g} s, output every "
                   f"{case.output.interval:.4g} s, dx={case.scene.dx:.4g} m, "
                   f"c0={case.scene.c0:.4g} m/s", ""]

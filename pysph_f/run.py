@@ -137,6 +137,7 @@ class _Run:
 
     def write_summary(self, status: str, failure: SimulationError | None = None) -> dict:
         extra = {"snapshots": self.n_snapshots, "restarts": self.restarts, "threads": threads(),
+                 "scene_summary": self.case.scene.summary(),
                  **provenance()}
         if failure is not None:
             extra["failure"] = {"message": str(failure), "time": failure.time,

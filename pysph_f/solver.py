@@ -20,6 +20,10 @@ from .probes import LOAD_PROBE_KINDS, Probe, ProbeSeries
 from .scheme import DIFFUSION_FORMS, KERNELS, REINIT_FORMS, Scheme
 
 
+#: the energy budget's time integrals kept by the core (run_clock_t%budget)
+BUDGET_TERMS = 4
+
+
 @dataclass(frozen=True)
 class Domain:
     """Box that fluid particles must stay in (and that bounds the cell grid).
@@ -106,8 +110,9 @@ class Solver:
         self.step = 0
         self.steps_since_reinit = 0
         self.next_probe_time = 0.0
-        # work of the body on the fluid, viscous and diffusive dissipation since t = 0
-        self.budget = np.zeros(3)
+        # since t = 0: work of the body on the fluid, viscous and diffusive dissipation,
+        # work of the wall condition (pysph_f.probes.Probe.dissipation)
+        self.budget = np.zeros(BUDGET_TERMS)
         self.stats = StepStats()
         self._check_particles_inside()
         self._check_load_probes()
@@ -142,12 +147,14 @@ class Solver:
                     next_probe_time=self.next_probe_time, budget=self.budget.tolist())
 
     def set_clock(self, t: float, step: int, steps_since_reinit: int, next_probe_time: float,
-                  budget=(0.0, 0.0, 0.0)):
+                  budget=(0.0,) * 4):
         self.t = float(t)
         self.step = int(step)
         self.steps_since_reinit = int(steps_since_reinit)
         self.next_probe_time = float(next_probe_time)
-        self.budget = np.array(budget, dtype=float)
+        # a checkpoint from before the wall work was kept holds three terms
+        self.budget = np.zeros(BUDGET_TERMS)
+        self.budget[:len(budget)] = budget
 
     def advance_to(self, t_end: float) -> None:
         """Run the step loop in Fortran until t == t_end (the last step is shortened).

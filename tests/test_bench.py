@@ -4,7 +4,6 @@ The timings themselves belong to `pysph-f bench`, not to these tests."""
 import json
 
 import numpy as np
-import pytest
 
 from pysph_f.bench.measures import MEASURES, run_measure
 from pysph_f.bench.pareto import pareto_optimal

@@ -163,7 +163,7 @@ def test_checkpoint_round_trip_keeps_core_order(tmp_path, rng):
     particles = random_particles(rng)
     series = probe_series(rng)
     clock = {"t": 0.123456789012345, "step": 77, "steps_since_reinit": 5,
-             "next_probe_time": 0.13, "budget": [1.5, 0.25, 0.125]}
+             "next_probe_time": 0.13, "budget": [1.5, 0.25, 0.125, -0.0625]}
     state = {"n_snapshots": 4, "stats": {"dt_min": float("inf")}}
     write_checkpoint(path, Checkpoint(particles, clock, series.times, series.values,
                                       series.names, state))

@@ -42,8 +42,9 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     real(c_double), intent(inout) :: sample_times(max_samples)
     real(c_double), intent(inout) :: sample_values(n_probe_slots * max_samples)
     real(c_double), intent(inout) :: t, next_probe_time
-    ! work of the body, viscous and diffusive dissipation since t = 0 (run_clock_t)
-    real(c_double), intent(inout) :: budget(3)
+    ! work of the body, viscous and diffusive dissipation and wall work since t = 0
+    ! (run_clock_t)
+    real(c_double), intent(inout) :: budget(4)
     integer(c_int), intent(inout) :: step, steps_since_reinit
     real(c_double), intent(in) :: t_target
     integer(c_int), intent(out) :: n_steps, n_samples, status, failed_id

@@ -28,9 +28,10 @@ module sph_integrator
         integer :: step = 0
         integer :: steps_since_reinit = 0
         real(wp) :: next_probe_time = 0.0_wp
-        ! energy budget since t = 0: work of the moving body on the fluid, energy taken
-        ! out by the artificial viscosity and by the density diffusion [J per unit width]
-        real(wp) :: budget(3) = 0.0_wp
+        ! energy budget since t = 0 [J per unit width]: work of the moving body on the
+        ! fluid, energy taken out by the artificial viscosity and by the density
+        ! diffusion, and the wall condition's work (sph_rates_loop.inc)
+        real(wp) :: budget(4) = 0.0_wp
     end type run_clock_t
 
     type :: run_report_t
@@ -109,8 +110,9 @@ contains
         ! so that neither the cell sort nor the time step needs a pass of its own
         real(wp) :: wall_lo(2), wall_hi(2), fluid_lo(2), fluid_hi(2), body_lo(2), body_hi(2)
         real(wp) :: extent_lo(2), extent_hi(2)
-        ! the energy budget's rates at the step's midpoint: body power, dissipations
-        real(wp) :: budget_rates(3), dissipation(2)
+        ! the energy budget's rates at the step's midpoint: body power, dissipations and
+        ! the wall condition's power
+        real(wp) :: budget_rates(4), dissipation(3)
         real(wp) :: started
         logical :: all_finite, track_energy, probes_due
         integer :: sort_status, bad
@@ -181,13 +183,15 @@ contains
             started = wall_clock()
             call move_bodies(state, motion, clock%t + 0.5_wp * dt)
             report%motion_seconds = report%motion_seconds + (wall_clock() - started)
-            call compute_rates(state, cells, scheme, max_acceleration, dissipation)
             if (track_energy) then
                 ! the corrector advances with the midpoint rates: so does the budget
+                call compute_rates(state, cells, scheme, max_acceleration, dissipation)
                 started = wall_clock()
                 budget_rates(1) = body_power(state, scheme, motion, clock%t + 0.5_wp * dt)
-                budget_rates(2:3) = dissipation
+                budget_rates(2:4) = dissipation
                 report%probe_seconds = report%probe_seconds + (wall_clock() - started)
+            else
+                call compute_rates(state, cells, scheme, max_acceleration)
             end if
             call correct(state, dt, fluid_lo, fluid_hi, fluid_speed, all_finite)
 

@@ -22,7 +22,7 @@ module sph_probes
     public :: PROBE_BODY_PRESSURE, PROBE_BODY_ELEVATION, PROBE_BODY_RUNUP
     public :: PROBE_LOAD_X, PROBE_LOAD_Y, PROBE_LOAD_MOMENT, PROBE_BODY_POWER
     public :: PROBE_WORK, PROBE_VISCOUS_DISSIPATION, PROBE_DIFFUSIVE_DISSIPATION
-    public :: PROBE_BODY_X, PROBE_BODY_Y, PROBE_BODY_THETA
+    public :: PROBE_BODY_X, PROBE_BODY_Y, PROBE_BODY_THETA, PROBE_WALL_WORK
 
     integer, parameter :: PROBE_PRESSURE = 1          ! at (x, y)
     integer, parameter :: PROBE_ELEVATION = 2         ! line x, from y up to param
@@ -50,6 +50,8 @@ module sph_probes
     integer, parameter :: PROBE_BODY_X = 18           ! the body's displacement X, Y, theta
     integer, parameter :: PROBE_BODY_Y = 19
     integer, parameter :: PROBE_BODY_THETA = 20
+    integer, parameter :: PROBE_WALL_WORK = 21        ! time integral of the wall condition's
+                                                      ! power on the fluid (sph_rates_loop.inc)
 
     type :: probe_set_t
         integer :: n = 0
@@ -65,7 +67,7 @@ contains
 
     elemental logical function probe_kind_is_valid(kind)
         integer, intent(in) :: kind
-        probe_kind_is_valid = kind >= PROBE_PRESSURE .and. kind <= PROBE_BODY_THETA
+        probe_kind_is_valid = kind >= PROBE_PRESSURE .and. kind <= PROBE_WALL_WORK
     end function probe_kind_is_valid
 
     !> Whether the step loop must keep the energy budget's time integrals.
@@ -74,19 +76,19 @@ contains
         probes_track_energy = .false.
         if (probes%n > 0) probes_track_energy = any(probes%kind == PROBE_WORK &
             .or. probes%kind == PROBE_VISCOUS_DISSIPATION &
-            .or. probes%kind == PROBE_DIFFUSIVE_DISSIPATION)
+            .or. probes%kind == PROBE_DIFFUSIVE_DISSIPATION .or. probes%kind == PROBE_WALL_WORK)
     end function probes_track_energy
 
     !> Append one sample of every probe at time t, if the buffer has room. The rates
     !> (du, dv) must be those of the current state, for the loads; budget holds the
-    !> step loop's work, viscous and diffusive dissipation up to t.
+    !> step loop's body work, viscous and diffusive dissipation and wall work up to t.
     subroutine sample_probes(probes, state, cells, scheme, motion, t, budget)
         type(probe_set_t), intent(inout) :: probes
         type(particle_state_t), intent(in) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         type(motion_t), intent(in) :: motion
-        real(wp), intent(in) :: t, budget(3)
+        real(wp), intent(in) :: t, budget(4)
         real(wp) :: q(3), dq(3), ddq(3), load(2), moment, position(2), up(2)
         integer :: k, sample
 
@@ -141,6 +143,8 @@ contains
                 probe_value = budget(2)
             case (PROBE_DIFFUSIVE_DISSIPATION)
                 probe_value = budget(3)
+            case (PROBE_WALL_WORK)
+                probe_value = budget(4)
             case (PROBE_BODY_X, PROBE_BODY_Y, PROBE_BODY_THETA)
                 probe_value = q(probes%kind(k) - PROBE_BODY_X + 1)
             case default

@@ -21,13 +21,14 @@ contains
 
     !> Fill du, dv, drho of every fluid particle; return max |du/dt| for the time step
     !> and, if asked, the rates at which the artificial viscosity and the density
-    !> diffusion take energy out of the fluid (zero for a term that is off).
+    !> diffusion take energy out of the fluid (zero for a term that is off) and the
+    !> wall condition's power on it (sph_rates_loop.inc).
     subroutine compute_rates(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
-        real(wp), intent(out), optional :: dissipation(2)
+        real(wp), intent(out), optional :: dissipation(3)
 
         call update_fluid_pressure(state, scheme)
         select case (scheme%kernel)
@@ -89,6 +90,7 @@ contains
 #define RATES_AV_MOLTENI rates_wendland_c2_av_molteni
 #define RATES_ANTUONO rates_wendland_c2_antuono
 #define RATES_AV_ANTUONO rates_wendland_c2_av_antuono
+#define RATES_PLAIN_ENERGY rates_wendland_c2_plain_energy
 #define RATES_AV_ENERGY rates_wendland_c2_av_energy
 #define RATES_MOLTENI_ENERGY rates_wendland_c2_molteni_energy
 #define RATES_AV_MOLTENI_ENERGY rates_wendland_c2_av_molteni_energy
@@ -110,6 +112,7 @@ contains
 #define RATES_AV_MOLTENI rates_cubic_spline_av_molteni
 #define RATES_ANTUONO rates_cubic_spline_antuono
 #define RATES_AV_ANTUONO rates_cubic_spline_av_antuono
+#define RATES_PLAIN_ENERGY rates_cubic_spline_plain_energy
 #define RATES_AV_ENERGY rates_cubic_spline_av_energy
 #define RATES_MOLTENI_ENERGY rates_cubic_spline_molteni_energy
 #define RATES_AV_MOLTENI_ENERGY rates_cubic_spline_av_molteni_energy
@@ -131,6 +134,7 @@ contains
 #define RATES_AV_MOLTENI rates_quintic_spline_av_molteni
 #define RATES_ANTUONO rates_quintic_spline_antuono
 #define RATES_AV_ANTUONO rates_quintic_spline_av_antuono
+#define RATES_PLAIN_ENERGY rates_quintic_spline_plain_energy
 #define RATES_AV_ENERGY rates_quintic_spline_av_energy
 #define RATES_MOLTENI_ENERGY rates_quintic_spline_molteni_energy
 #define RATES_AV_MOLTENI_ENERGY rates_quintic_spline_av_molteni_energy

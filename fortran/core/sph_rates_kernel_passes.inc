@@ -152,13 +152,14 @@
     end subroutine GRADIENT_NAME
 
     !> The pair loop compiled for the scheme's terms; with `dissipation` present, the
-    !> one that also sums the energy each stabilising term takes out.
+    !> one that also sums the energy each stabilising term takes out and the wall
+    !> condition's work.
     subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
-        real(wp), intent(out), optional :: dissipation(2)
+        real(wp), intent(out), optional :: dissipation(3)
         logical :: with_av
 
         if (state%n_boundary > 0) call BOUNDARY_NAME(state, cells, scheme)
@@ -182,8 +183,7 @@
                 if (with_av) then
                     call RATES_AV_ENERGY(state, cells, scheme, max_acceleration, dissipation)
                 else
-                    dissipation = 0.0_wp
-                    call RATES_PLAIN(state, cells, scheme, max_acceleration)
+                    call RATES_PLAIN_ENERGY(state, cells, scheme, max_acceleration, dissipation)
                 end if
             end select
             return
@@ -225,14 +225,15 @@
 #undef SET_ANTUONO
 #undef SET_AV_ANTUONO
 #undef ENERGY
-! the energy set has no plain loop: without either term there is nothing to sum
 #define ENERGY 1
+#define SET_PLAIN RATES_PLAIN_ENERGY
 #define SET_AV RATES_AV_ENERGY
 #define SET_MOLTENI RATES_MOLTENI_ENERGY
 #define SET_AV_MOLTENI RATES_AV_MOLTENI_ENERGY
 #define SET_ANTUONO RATES_ANTUONO_ENERGY
 #define SET_AV_ANTUONO RATES_AV_ANTUONO_ENERGY
 #include "sph_rates_loop_set.inc"
+#undef SET_PLAIN
 #undef SET_AV
 #undef SET_MOLTENI
 #undef SET_AV_MOLTENI

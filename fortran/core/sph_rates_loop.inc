@@ -3,13 +3,17 @@
 !   RATES_NAME, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR, WITH_AV (0/1),
 !   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono), ENERGY (0/1).
 ! Terms compiled out cost nothing: no flag is tested inside the loop. With ENERGY 1
-! (the energy budget: an extra argument) each stabilising term also sums what it takes
-! out of the fluid's energy:
+! (the energy budget: an extra argument) the loop also sums what each stabilising term
+! takes out of the fluid's energy, and the work of the wall condition:
 !   viscous:   - sum over pairs of the viscous pair force times the pair's relative
 !              velocity (fluid pairs once, fluid-boundary pairs with the wall's own
 !              velocity), so that the power of the boundary's viscous force is left
 !              to the work of the boundary;
-!   diffusive: - sum_i V_i p_i / rho_i D_i, the elastic energy the diffusion removes.
+!   diffusive: - sum_i V_i p_i / rho_i D_i, the elastic energy the diffusion removes;
+!   wall:      sum over fluid-boundary pairs of V_i V_w p_w (u_w - u_i) . grad_i W_iw, the
+!              power of the boundary particles' pressure on the fluid's motion relative
+!              to them, beyond the power of the body (which counts only u_w): a physical
+!              wall does no such work, so this is the wall condition's own error.
 
 #if ENERGY
     subroutine RATES_NAME(state, cells, scheme, max_acceleration, dissipation)
@@ -21,9 +25,10 @@
         type(scheme_t), intent(in) :: scheme
         real(wp), intent(out) :: max_acceleration
 #if ENERGY
-        real(wp), intent(out) :: dissipation(2)       ! viscous, diffusive [W per unit width]
+        ! viscous, diffusive dissipation and wall work [W per unit width]
+        real(wp), intent(out) :: dissipation(3)
 #else
-        real(wp) :: dissipation(2)
+        real(wp) :: dissipation(3)
 #endif
 
         ! the fields go in as explicit-shape arrays: read through the derived type, the
@@ -44,8 +49,8 @@
             real(wp), intent(in) :: u_viscous(n), v_viscous(n), fluid_weight(n)
             real(wp), intent(in) :: grad_rho_x(n), grad_rho_y(n)
             real(wp), intent(inout) :: du(n), dv(n), drho(n)
-            real(wp), intent(out) :: max_acceleration, dissipation(2)
-            real(wp) :: viscous_rate, diffusive_rate
+            real(wp), intent(out) :: max_acceleration, dissipation(3)
+            real(wp) :: viscous_rate, diffusive_rate, wall_rate
             integer :: k, i, j, s, n_segments, segments_cell
             integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
             real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
@@ -58,6 +63,9 @@
 #endif
 #if WITH_AV && ENERGY
             real(wp) :: sum_av_power
+#endif
+#if ENERGY
+            real(wp) :: sum_wall_power
 #endif
 #if DIFFUSION_FORM > 0
             real(wp) :: sum_diffusion, pair_diffusion
@@ -75,6 +83,7 @@
             max_acceleration = 0.0_wp
             viscous_rate = 0.0_wp
             diffusive_rate = 0.0_wp
+            wall_rate = 0.0_wp
 
             segments_cell = 0
             !$omp parallel do default(none) schedule(dynamic, 64) &
@@ -98,7 +107,7 @@
             !$omp private(grad_x_i, grad_y_i) &
 #endif
 #if ENERGY
-            !$omp reduction(+: viscous_rate, diffusive_rate) &
+            !$omp reduction(+: viscous_rate, diffusive_rate, wall_rate) private(sum_wall_power) &
 #endif
             !$omp reduction(max: max_acceleration)
             do k = 1, n_fluid
@@ -123,6 +132,9 @@
 #endif
 #if WITH_AV && ENERGY
                 sum_av_power = 0.0_wp
+#endif
+#if ENERGY
+                sum_wall_power = 0.0_wp
 #endif
 #if DIFFUSION_FORM == 2
                 grad_x_i = grad_rho_x(i)
@@ -152,6 +164,9 @@
                         p_ij = p(j) + p_i
                         sum_px = sum_px + p_ij * gx
                         sum_py = sum_py + p_ij * gy
+#if ENERGY
+                        sum_wall_power = sum_wall_power + (1.0_wp - fluid_weight(j)) * p(j) * div_ij
+#endif
 #if WITH_AV
                         ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2; boundary particles enter with
                         ! their free-slip mirror velocity (see the boundary pass)
@@ -189,6 +204,9 @@
 #if WITH_AV && ENERGY
                 viscous_rate = viscous_rate + av_coeff * volume(i) * sum_av_power
 #endif
+#if ENERGY
+                wall_rate = wall_rate + volume(i) * sum_wall_power
+#endif
                 du(i) = acc_x
                 dv(i) = acc_y
 #if DIFFUSION_FORM > 0
@@ -204,7 +222,7 @@
             end do
             !$omp end parallel do
             max_acceleration = sqrt(max_acceleration)
-            dissipation = [viscous_rate, diffusive_rate]
+            dissipation = [viscous_rate, diffusive_rate, wall_rate]
         end subroutine pair_loop
 
     end subroutine RATES_NAME

@@ -1,8 +1,7 @@
 ! The fused pair loop for each set of switched-on terms, for the current ENERGY (0/1), under
-! the names SET_PLAIN (ENERGY 0 only), SET_AV, SET_MOLTENI, SET_AV_MOLTENI, SET_ANTUONO and
-! SET_AV_ANTUONO. Included twice by sph_rates_kernel_passes.inc.
+! the names SET_PLAIN, SET_AV, SET_MOLTENI, SET_AV_MOLTENI, SET_ANTUONO and SET_AV_ANTUONO.
+! Included twice by sph_rates_kernel_passes.inc.
 
-#if ENERGY == 0
 #define WITH_AV 0
 #define DIFFUSION_FORM 0
 #define RATES_NAME SET_PLAIN
@@ -10,7 +9,6 @@
 #undef RATES_NAME
 #undef WITH_AV
 #undef DIFFUSION_FORM
-#endif
 #define WITH_AV 1
 #define DIFFUSION_FORM 0
 #define RATES_NAME SET_AV

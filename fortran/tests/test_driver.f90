@@ -282,6 +282,7 @@ contains
                    probes%values(3, 2))
         call check(change < 0.0_wp .and. residual < 1.0e-3_wp, &
                    'energy change = - (viscous + diffusive dissipation)', residual)
+        call check(clock%budget(4) == 0.0_wp, 'no wall, no wall work', clock%budget(4))
     end subroutine collect_energy_budget
 
     subroutine random_seed_fixed()

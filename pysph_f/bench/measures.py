@@ -16,6 +16,12 @@ experiment is reported beside it.
   from our finest run (H/dx = 160; the runs at H/dx = 40 and 80 differ from it by
   0.046 and 0.035, a fifth of their offset from the experiment), low-passed the same
   way; offset: the same against Buchner's experiment.
+- ``sloshing``: a small sway (A = 0.005 L, T = 1.3 T1, h = 0.35 L, four periods from rest
+  with a two-period ramp): RMS over both wall probes of the elevation's difference from
+  the linear modal solution driven by the same tank acceleration, over the steady
+  linear amplitude (linear theory is exact in the limit of small amplitude; the
+  differences at A = 0.005 L are mostly numerical damping and phase). There is no
+  experiment: no offset.
 
 The references are files in cases/reference made by benchmarks/converged_references.py.
 """
@@ -24,10 +30,12 @@ from __future__ import annotations
 
 import resource
 from dataclasses import dataclass
+
+import numpy as np
 from typing import Callable
 
 from ..reference import load_reference
-from ..scenes import DamBreak, HydrostaticTank, MartinMoyce
+from ..scenes import DamBreak, HydrostaticTank, MartinMoyce, SloshingTank
 from ..scenes.dam_break import front_error, pressure_metrics
 from ..scheme import Scheme
 
@@ -40,6 +48,7 @@ HYDROSTATIC_T_END_STAR = 10.0   # t sqrt(g/H): several acoustic and sloshing per
 FRONT_T_END_STAR = 1.5          # t sqrt(g/H), H = 2a: the front is past Z = 3.5
 PRESSURE_T_END_STAR = 6.6       # past the end of the [2.3, 6.5] window
 P1_HEIGHT = 0.12                # 0.2 H [m]
+SLOSHING_PERIODS = 4.0          # of T = 1.3 T1: past the two-period ramp, two beats' worth
 
 
 @dataclass(frozen=True)
@@ -89,6 +98,18 @@ def _pressure_score(scene, solver) -> dict:
             "impact_delay": experiment["impact_delay"]}
 
 
+def _sloshing_scene(resolution: int, scheme: Scheme):
+    return SloshingTank(resolution=resolution, sway_amplitude=0.005, period_ratio=1.3,
+                        ramp_periods=2.0, t_end_periods=SLOSHING_PERIODS, scheme=scheme)
+
+
+def _sloshing_score(scene, solver) -> dict:
+    probes = {name: solver.series[name] for name in solver.series.names}
+    errors = scene.linear_elevation_errors(solver.series.times, probes)
+    return {"error": float(np.sqrt(np.mean(np.square(list(errors.values()))))),
+            "experiment_offset": float("nan")}
+
+
 MEASURES = {
     "hydrostatic": Measure("hydrostatic", "Hydrostatic tank, t sqrt(g/H) = 10",
                            "L2 error of p/(rho g H)", "exact: 1 - y/H",
@@ -100,6 +121,9 @@ MEASURES = {
                         "mean |p*| difference, t* in [2.3, 6.5]",
                         "finest run, H/dx = 160",
                         _pressure_scene, _pressure_score),
+    "sloshing": Measure("sloshing", "Sloshing tank, small sway at T = 1.3 T1 (4 periods)",
+                        "RMS wall elevation error / linear amplitude",
+                        "linear modal solution", _sloshing_scene, _sloshing_score),
 }
 
 

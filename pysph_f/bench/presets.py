@@ -63,11 +63,11 @@ class Preset:
 
 PRESETS = {
     # about a minute on 2 cores
-    "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40)},
+    "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40), "sloshing": (20,)},
                     ("default", "cubic_spline", "h1.2", "no_diffusion", "reinit_shepard",
                      "cfl0.4")),
     # about 40 minutes on 2 cores (one process per run, one thread each)
     "full": Preset("full", {"hydrostatic": (10, 20, 40), "front": (20, 40, 80),
-                            "pressure": (20, 40)},
+                            "pressure": (20, 40), "sloshing": (25, 50)},
                    tuple(VARIANTS)),
 }

@@ -20,8 +20,8 @@ from ..particles import INT_FIELDS, REAL_FIELDS, ParticleSet
 from .atomic import replaced_atomically
 
 CLOCK_KEYS = ("t", "step", "steps_since_reinit", "next_probe_time")
-#: the energy budget's time integrals (work, viscous and diffusive dissipation); a
-#: checkpoint written before they existed continues from zero
+#: the energy budget's time integrals (Solver.budget); a checkpoint written before
+#: they existed continues from zero
 BUDGET_KEY = "budget"
 
 
@@ -46,7 +46,7 @@ def write_checkpoint(path: Path, checkpoint: Checkpoint) -> None:
                 particles.create_dataset(name, data=values)
             for key in CLOCK_KEYS:
                 file.attrs[key] = checkpoint.clock[key]
-            file.attrs[BUDGET_KEY] = np.asarray(checkpoint.clock.get(BUDGET_KEY, np.zeros(3)),
+            file.attrs[BUDGET_KEY] = np.asarray(checkpoint.clock.get(BUDGET_KEY, np.zeros(4)),
                                                 dtype=float)
             probes = file.create_group("probes")
             probes.create_dataset("time", data=checkpoint.probe_times)
@@ -61,7 +61,7 @@ def read_checkpoint(path: Path) -> Checkpoint:
                                    for name in REAL_FIELDS + INT_FIELDS})
         clock = {key: file.attrs[key].item() for key in CLOCK_KEYS}
         clock[BUDGET_KEY] = file.attrs[BUDGET_KEY].tolist() if BUDGET_KEY in file.attrs \
-            else [0.0, 0.0, 0.0]
+            else [0.0] * 4
         probes = file["probes"]
         return Checkpoint(particles=particles, clock=clock,
                           probe_times=probes["time"][...], probe_values=probes["values"][...],

@@ -9,7 +9,8 @@ Every run gets:
     energy.png               changes of kinetic, potential, elastic and total energy
 
 and a scene may add its own comparisons (``SCENE_FIGURES``), or replace one of the
-above by a figure of the same name.
+above by a figure of the same name. The animation (``with_animation``) colours the
+particles by pressure, or by what ``ANIMATION_COLOUR`` names for the scene.
 """
 
 from __future__ import annotations
@@ -20,8 +21,8 @@ from typing import Callable
 import numpy as np
 
 from ..io.run_directory import RunDirectory
-from . import dam_break, hydrostatic
-from .animation import animate
+from . import dam_break, hydrostatic, sloshing
+from .animation import COLOURS, animate
 from .free_surface import detect_free_surface
 from .interpolation import Grid, interpolate
 from .plots import ParticleFigure, particle_limits, symmetric_limit, time_axis_label
@@ -35,7 +36,11 @@ SCENE_FIGURES: dict[str, Callable[[RunView, Path], dict[str, Path]]] = {
     "hydrostatic": hydrostatic.figures,
     "dam-break": dam_break.figures,
     "martin-moyce": dam_break.figures,
+    "sloshing": sloshing.figures,
 }
+
+#: scene name -> colour of the animation's particles (default "pressure")
+ANIMATION_COLOUR: dict[str, str] = {"sloshing": "vorticity"}
 
 
 def particles_pressure(run: RunView, folder: Path) -> Path:
@@ -161,6 +166,7 @@ def make_figures(directory: RunDirectory | str, with_animation: bool = False) ->
     for name, (make, needs) in GENERIC_FIGURES.items():
         if name not in made and needs <= written:
             made[name] = make(run, folder)
-    if with_animation and "p" in written:
-        made["animation"] = animate(run, folder / "particles")
+    colour = ANIMATION_COLOUR.get(run.scene_name, "pressure")
+    if with_animation and COLOURS[colour] <= written:
+        made["animation"] = animate(run, folder / "particles", colour=colour)
     return [path for path in made.values() if path is not None]

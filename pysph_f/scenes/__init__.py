@@ -3,5 +3,6 @@
 from .base import Scene
 from .dam_break import DamBreak, MartinMoyce
 from .hydrostatic import HydrostaticTank
+from .sloshing import SloshingTank
 
-__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "Scene"]
+__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "Scene", "SloshingTank"]

@@ -67,6 +67,15 @@ class Scene(ABC):
     def default_probe_interval(self) -> float:
         return 0.01 * self.time_scale
 
+    @property
+    def default_output_interval(self) -> float | None:
+        """Snapshot interval when the case gives none [s]; None: a fiftieth of the run."""
+        return None
+
+    def highlights(self) -> dict:
+        """Derived quantities worth a line in ``pysph-f cases`` (name -> value)."""
+        return {}
+
     def motion(self) -> Motion | None:
         """Prescribed motion of the body particles, if any."""
         return None

@@ -24,6 +24,7 @@ from ..lattice import block, box_walls
 from ..particles import ParticleSet
 from ..probes import Probe
 from ..scheme import Scheme
+from ..signals import moving_average
 from ..solver import Domain
 from .base import Scene
 from .building import still_water, walls
@@ -162,14 +163,6 @@ def front_error(T: np.ndarray, Z: np.ndarray, reference: np.ndarray, z_max: floa
     keep = (Z_ref <= z_max) & (T_ref <= T.max())
     Z_sim = np.interp(T_ref[keep], T, Z)
     return float(np.sqrt(np.mean(((Z_sim - Z_ref[keep]) / Z_ref[keep]) ** 2)))
-
-
-def moving_average(t: np.ndarray, values: np.ndarray, window: float) -> np.ndarray:
-    """Centred running mean over a time window (samples need not be uniform)."""
-    cumulative = np.concatenate([[0.0], np.cumsum(values)])
-    lo = np.searchsorted(t, t - 0.5 * window, side="left")
-    hi = np.searchsorted(t, t + 0.5 * window, side="right")
-    return (cumulative[hi] - cumulative[lo]) / (hi - lo)
 
 
 def impact_time(t_star: np.ndarray, p_star: np.ndarray, threshold: float = 0.2) -> float:

@@ -1,0 +1,176 @@
+"""Validation runs of the sloshing tank (issue 10), and their report.
+
+    python benchmarks/sloshing_validation.py                 # every run, then the report
+    python benchmarks/sloshing_validation.py --only natural  # runs whose name starts so
+    python benchmarks/sloshing_validation.py --report-only   # report from finished runs
+
+Each run is a `pysph-f run` folder under --runs (default runs/sloshing_validation), so
+its figures come from `pysph-f plot`; a finished run is not run again. The runs:
+
+- natural_<L/dx>: free decay of a first-mode tilt of 0.01 L, h = 0.35 L, 6 periods, at
+  L/dx = 50, 100, 200: the period from the upward crossings of the left wall elevation
+  against T1 of linear theory; the amplitude lost per period, and which stabilising
+  term took the energy (the budget's viscous and diffusive dissipation).
+- linear_<L/dx>: the built-in sloshing-linear case (A = 0.005 L, T = 1.3 T1, h = 0.35 L,
+  10 periods from rest, two-period ramp) at L/dx = 50, 100, 200: RMS of the wall
+  elevations against the linear modal solution, over the steady linear amplitude; the
+  horizontal force against linear theory (RMS over RMS); the energy residual.
+- second_<L/dx>: another tank, filling and period: L = 0.8 m, h = 0.2 L (below the
+  critical depth, hard-spring), A = 0.005 L, T = 0.8 T1 (above resonance), 10 periods.
+- violent_<L/dx>: the source paper's case (h = 0.35 L, A = 0.05 L, T = 0.945 T1) at
+  L/dx = 50 and 100 for 30 periods and L/dx = 200 for 10: failures, particles through
+  a wall, the energy residual over the first 10 periods, run-up events at both walls.
+- roll_90: the sloshing-roll case (SPHERIC Test 10 geometry, 4 degrees at T1).
+
+Run costs (2 cores): natural 200 ~25 min, linear 200 ~45 min, violent 200 ~50 min; the
+whole set about 4 hours. Timings in the report are from these runs (a shared machine:
+see benchmarks/sloshing_cost.py for the clean cost measurement).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from pysph_f import set_threads
+from pysph_f.cases import load_case
+from pysph_f.io.run_directory import RunDirectory
+from pysph_f.particles import FLUID
+from pysph_f.post.run_view import RunView
+from pysph_f.progress import ProgressDisplay
+from pysph_f.run import start_run
+from pysph_f.scenes.sloshing import energy_residual
+
+SECOND = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
+          "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"]
+
+#: name -> (built-in case, overrides)
+RUNS = {
+    **{f"natural_{n}": ("sloshing", [f"scene.resolution={n}", "scene.forcing=\"none\"",
+                                     "scene.initial_tilt=0.01", "scene.t_end_periods=6"])
+       for n in (50, 100, 200)},
+    **{f"linear_{n}": ("sloshing-linear", [f"scene.resolution={n}"]) for n in (50, 100, 200)},
+    **{f"second_{n}": ("sloshing-linear", [f"scene.resolution={n}", *SECOND])
+       for n in (50, 100, 200)},
+    "violent_50": ("sloshing", ["scene.resolution=50", "scene.t_end_periods=30"]),
+    "violent_100": ("sloshing", ["scene.resolution=100", "scene.t_end_periods=30"]),
+    "violent_200": ("sloshing", ["scene.resolution=200", "scene.t_end_periods=10"]),
+    "roll_90": ("sloshing-roll", []),
+}
+
+
+def run_all(folder: Path, names: list[str]) -> None:
+    for name in names:
+        directory = RunDirectory(folder / name)
+        summary = directory.summary() if directory.summary_file.exists() else None
+        if summary and summary["status"] == "ok":
+            continue
+        case_name, overrides = RUNS[name]
+        case = load_case(case_name, overrides)
+        print(f"{name}: {case.scene.name}, {len(case.scene.particles())} particles, "
+              f"t_end {case.run.t_end:.4g} s", file=sys.stderr)
+        start_run(case, directory.path, ProgressDisplay(name, case.run.t_end,
+                                                        case.scene.time_scale))
+
+
+def cost_line(run: RunView) -> str:
+    summary = run.directory.summary()
+    periods = summary["t"] / run.scene.forcing_period
+    share = (summary["body_motion_s"] + summary["probes_s"]) / summary["solver_wall_s"]
+    return (f"  cost: {summary['n_fluid'] + summary['n_body']} particles, "
+            f"{summary['steps']:,} steps, {summary['wall_s']:.0f} s wall "
+            f"({summary['wall_s'] / periods:.1f} s per period), "
+            f"{summary['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s, "
+            f"tank motion + probes {100 * share:.1f} % of the step loop")
+
+
+def leaked(run: RunView) -> int:
+    """Fluid particles outside the tank (tank frame) in any snapshot."""
+    scene, law, count = run.scene, run.scene.motion_law(), 0
+    for index in range(len(run.times)):
+        snapshot = run.directory.snapshot(index)
+        fluid = snapshot["kind"] == FLUID
+        x, y = law.to_body(law.position(snapshot.time), snapshot["x"][fluid],
+                           snapshot["y"][fluid])
+        outside = (x < 0) | (x > scene.breadth) | (y < 0)
+        if scene.lid:
+            outside |= y > scene.tank_height
+        count = max(count, int(np.count_nonzero(outside)))
+    return count
+
+
+def residual_share(probes, t_max: float | None = None) -> float:
+    keep = np.ones(len(probes.times), dtype=bool) if t_max is None else probes.times <= t_max
+    values = {name: probes[name][keep] for name in probes.names}
+    residual = energy_residual(values)
+    return float(np.max(np.abs(residual)) / np.max(np.abs(values["work"])))
+
+
+def describe(folder: Path, name: str) -> list[str]:
+    directory = folder / name
+    if not (directory / "summary.json").exists():
+        return [f"{name}: not run"]
+    run = RunView(directory)
+    scene, probes, summary = run.scene, run.probes, run.directory.summary()
+    lines = [f"{name}: L/dx = {scene.resolution}, h/L = {scene.filling:g}, "
+             f"T/T1 = {scene.forcing_period / scene.natural_period:.4g}, status "
+             f"{summary['status']}, t = {summary['t'] / scene.forcing_period:.3g} periods",
+             cost_line(run)]
+    if name.startswith("natural"):
+        decay = scene.free_decay(probes.times, probes["eta_left"])
+        dissipated = probes["viscous_dissipation"][-1], probes["diffusive_dissipation"][-1]
+        lines += [f"  period {decay['period']:.5f} s over {decay['periods_measured']} periods, "
+                  f"T1 = {decay['natural_period']:.5f} s: {100 * decay['period_error']:+.3f} %",
+                  f"  amplitude lost per period {100 * decay['damping_per_period']:.2f} %; "
+                  f"energy taken by the artificial viscosity {dissipated[0]:.4g} J/m, by the "
+                  f"density diffusion {dissipated[1]:.4g} J/m"]
+    elif name.startswith(("linear", "second")):
+        errors = scene.linear_elevation_errors(probes.times, probes.values)
+        amplitudes = scene.linear_amplitudes()
+        force = scene.linear_force_error(probes.times, probes["force_x"])
+        lines += [f"  steady linear amplitude {amplitudes['eta_left'] * 1e3:.3f} mm at the "
+                  f"probes; RMS difference / amplitude: left {errors['eta_left']:.4f}, right "
+                  f"{errors['eta_right']:.4f}",
+                  f"  horizontal force: RMS difference / RMS of linear theory {force:.4f}",
+                  f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
+    elif name.startswith("violent"):
+        ten = 10 * scene.forcing_period + 1e-9
+        lines += [f"  fluid particles outside the tank: {leaked(run)}",
+                  f"  energy residual max|R| / max|W|: {residual_share(probes, ten):.4f} over "
+                  f"the first 10 periods, {residual_share(probes):.4f} over the run"]
+    elif name.startswith("roll"):
+        theta = np.degrees(probes["body_theta"])
+        lines += [f"  roll {theta.min():.3f} .. {theta.max():.3f} degrees; fluid particles "
+                  f"outside the tank: {leaked(run)}",
+                  f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--runs", type=Path, default=Path("runs/sloshing_validation"))
+    parser.add_argument("--only", nargs="*", default=[], help="run-name prefixes")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--report-only", action="store_true")
+    parser.add_argument("--report", type=Path,
+                        default=Path("benchmarks/reference_output/sloshing_validation.txt"))
+    args = parser.parse_args(argv)
+    names = [name for name in RUNS if not args.only or name.startswith(tuple(args.only))]
+    set_threads(args.threads)
+    if not args.report_only:
+        run_all(args.runs, names)
+    lines = ["# Sloshing validation (benchmarks/sloshing_validation.py)", ""]
+    for name in RUNS:
+        lines += describe(args.runs, name)
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if not args.only:
+        args.report.write_text(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,492 @@
+"""Sloshing in a rectangular tank forced to move: the internal-flow case of the source
+paper (Colagrossi & Colicchio, INSEAN).
+
+A 2D tank of breadth L and height H (closed by a lid) holds water of depth h and moves
+by a prescribed law: sway X(t) = A sin(2 pi t / T), roll theta(t) about a stated axis,
+or a measured history read from a CSV table (t, x, y, theta). The forced motions
+start through a C2 ramp. Linear theory (pysph_f.linear_sloshing) gives the natural
+periods, T1 = 2 pi / omega_1 with omega_1^2 = (g pi / L) tanh(pi h / L), and the
+response to a small sway; the source paper's case is h = 0.35 L, A = 0.05 L,
+T = 0.945 T1, violent, with breaking at the walls.
+
+Every boundary particle belongs to the tank. Probes move with it (sampled inside the
+step loop): free-surface elevation on lines fixed in the tank at both walls (tilting
+with it under roll), run-up along each wall, pressure on the walls, the force and
+moment of the fluid on the tank, the power the tank puts in and its work, the tank's
+own displacement, and the energy budget (kinetic, potential, elastic, viscous and
+diffusive dissipation).
+
+Built-in cases: ``sloshing`` (the source paper's violent case), ``sloshing-linear``
+(small sway away from resonance, against linear theory) and ``sloshing-roll``
+(SPHERIC benchmark Test 10 geometry, rolling).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar
+
+import numpy as np
+
+from ..errors import CaseError
+from ..lattice import block, box_walls
+from ..linear_sloshing import LinearSloshing, natural_period
+from ..motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion
+from ..particles import BODY, FLUID, ParticleSet
+from ..probes import Probe
+from ..scheme import Scheme
+from ..signals import crossings, extrema_between_crossings, moving_average
+from ..solver import Domain
+from .base import Scene
+from .building import walls
+
+FORCINGS = ("sway", "roll", "table", "none")
+
+
+def _number(name: str, value, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise CaseError(name, f"must be a finite number, got {value!r}")
+    if positive and not value > 0:
+        raise CaseError(name, f"must be positive, got {value!r}")
+    return float(value)
+
+
+@dataclass
+class SloshingTank(Scene):
+    """Water sloshing in a rectangular tank that moves by a prescribed law.
+
+    breadth             L, inner breadth of the tank [m]
+    tank_height         inner height [m] (default: L)
+    lid                 close the tank at tank_height
+    filling             h / L, still-water depth over breadth
+    resolution          L / dx, particles across the breadth
+    forcing             the tank's motion: sway, roll, table (a measured history,
+                        motion_table) or none
+    sway_amplitude      A of X(t) = A sin(2 pi t / T) [m]
+    roll_amplitude      amplitude of theta(t) [degrees], about roll_axis
+    roll_axis           (x, y) of the roll axis in the tank frame (bed-left corner at the
+                        origin) [m]; default: the centre of the bed. The moment of the
+                        loads is about this point, for every forcing
+    period              forcing period T [s]; or give
+    period_ratio        T / T1 (used when period is not given)
+    ramp_periods        length of the start ramp, in forcing periods
+    ramp_shape          smoothstep (C2 at both ends) or half_cosine (its acceleration
+                        jumps where it ends: kept to show the wall-pressure spike)
+    motion_table        CSV file with columns t [s], x [m], y [m], theta (table motion;
+                        the pivot is roll_axis); relative paths from the working folder
+    table_angle_unit    rad or deg, the unit of the table's theta column
+    initial_tilt        amplitude [m] of a first-mode surface a cos(pi x / L) at rest at
+                        t = 0, with its linear-theory pressure (free-decay tests)
+    wall_probe_distance distance of the two wall elevation probes from the walls [m]
+                        (default 0.05 L)
+    elevation_probes    further elevation probes, x in the tank frame [m]
+    pressure_probes     heights [m] of the pressure probes on both side walls
+                        (default: h / 2 and h)
+    t_end_periods       end of the standard run, in forcing periods
+    gravity             g [m/s^2]
+    scheme              numerical scheme
+    """
+
+    name: ClassVar[str] = "sloshing"
+    description: ClassVar[str] = ("sloshing tank under sway or roll (Colagrossi & Colicchio): "
+                                  "wall elevations, run-up, pressures, loads, energy budget")
+
+    breadth: float = 1.0
+    tank_height: float | None = None
+    lid: bool = True
+    filling: float = 0.35
+    resolution: int = 100
+    forcing: str = "sway"
+    sway_amplitude: float = 0.05
+    roll_amplitude: float = 0.0
+    roll_axis: tuple[float, float] | None = None
+    period: float | None = None
+    period_ratio: float = 0.945
+    ramp_periods: float = 1.0
+    ramp_shape: str = "smoothstep"
+    motion_table: str = ""
+    table_angle_unit: str = "rad"
+    initial_tilt: float = 0.0
+    wall_probe_distance: float | None = None
+    elevation_probes: tuple[float, ...] = ()
+    pressure_probes: tuple[float, ...] | None = None
+    t_end_periods: float = 30.0
+    gravity: float = 9.81
+    scheme: Scheme = field(default_factory=Scheme)
+
+    def __post_init__(self):
+        self.breadth = _number("breadth", self.breadth, positive=True)
+        if self.tank_height is None:
+            self.tank_height = self.breadth
+        self.tank_height = _number("tank_height", self.tank_height, positive=True)
+        if not isinstance(self.lid, bool):
+            raise CaseError("lid", f"must be true or false, got {self.lid!r}")
+        self.filling = _number("filling", self.filling, positive=True)
+        if not isinstance(self.resolution, int) or isinstance(self.resolution, bool) \
+                or self.resolution < 1:
+            raise CaseError("resolution", f"must be a positive integer L/dx, got "
+                                          f"{self.resolution!r}")
+        if self.forcing not in FORCINGS:
+            raise CaseError("forcing", f"{self.forcing!r} is not one of {', '.join(FORCINGS)}")
+        if self.ramp_shape not in RAMP_SHAPES:
+            raise CaseError("ramp_shape", f"{self.ramp_shape!r} is not one of "
+                                          f"{', '.join(RAMP_SHAPES)}")
+        if self.table_angle_unit not in ("rad", "deg"):
+            raise CaseError("table_angle_unit", f"{self.table_angle_unit!r} is not rad or deg")
+        self.sway_amplitude = _number("sway_amplitude", self.sway_amplitude)
+        self.roll_amplitude = _number("roll_amplitude", self.roll_amplitude)
+        self.period_ratio = _number("period_ratio", self.period_ratio, positive=True)
+        if self.period is not None:
+            self.period = _number("period", self.period, positive=True)
+        self.ramp_periods = _number("ramp_periods", self.ramp_periods)
+        if self.ramp_periods < 0:
+            raise CaseError("ramp_periods", f"must be >= 0, got {self.ramp_periods}")
+        self.t_end_periods = _number("t_end_periods", self.t_end_periods, positive=True)
+        self.gravity = _number("gravity", self.gravity, positive=True)
+        self.initial_tilt = _number("initial_tilt", self.initial_tilt)
+        if self.roll_axis is None:
+            self.roll_axis = (0.5 * self.breadth, 0.0)
+        if len(self.roll_axis) != 2:
+            raise CaseError("roll_axis", f"expected (x, y), got {self.roll_axis!r}")
+        self.roll_axis = tuple(_number(f"roll_axis[{k}]", v) for k, v in enumerate(self.roll_axis))
+        if self.wall_probe_distance is None:
+            self.wall_probe_distance = 0.05 * self.breadth
+        self.wall_probe_distance = _number("wall_probe_distance", self.wall_probe_distance,
+                                           positive=True)
+        self.elevation_probes = tuple(_number("elevation_probes", x) for x in self.elevation_probes)
+        if self.pressure_probes is None:
+            self.pressure_probes = (0.5 * self.depth, self.depth)
+        self.pressure_probes = tuple(_number("pressure_probes", y) for y in self.pressure_probes)
+        self._check_geometry()
+        if self.forcing == "table":
+            self._table = self._read_table()
+
+    def _check_geometry(self) -> None:
+        h, L, H = self.depth, self.breadth, self.tank_height
+        if h >= H:
+            raise CaseError("filling", f"the water depth {h:.4g} m reaches the tank height "
+                                       f"{H:.4g} m: the tank is full")
+        layers = self.scheme.wall_layers()
+        if h / self.dx < 2 * self.scheme.support_factor * self.scheme.h_ratio:
+            raise CaseError("resolution", f"{self.resolution} is too coarse: the water is "
+                                          f"{h / self.dx:.1f} particles deep, less than two "
+                                          f"kernel supports")
+        if self.resolution < 2 * layers + 4:
+            raise CaseError("resolution", f"{self.resolution} is too coarse for the tank")
+        if abs(self.initial_tilt) >= min(h, H - h):
+            raise CaseError("initial_tilt", f"{self.initial_tilt} m would leave the tank or dry "
+                                            f"the bed (depth {h:.4g} m)")
+        if not 0 < self.wall_probe_distance < 0.5 * L:
+            raise CaseError("wall_probe_distance", f"{self.wall_probe_distance} m is not inside "
+                                                   f"the tank's half breadth {0.5 * L:.4g} m")
+        for x in self.elevation_probes:
+            if not 0 < x < L:
+                raise CaseError("elevation_probes", f"x = {x} m is not inside the tank (0, {L})")
+        for y in self.pressure_probes:
+            if not 0 < y < H:
+                raise CaseError("pressure_probes", f"height {y} m is not on the side walls "
+                                                   f"(0, {H})")
+        if abs(self.sway_amplitude) > 2 * L:
+            raise CaseError("sway_amplitude", f"{self.sway_amplitude} m is more than twice the "
+                                              f"breadth")
+        if not abs(self.roll_amplitude) < 60:
+            raise CaseError("roll_amplitude", f"{self.roll_amplitude} degrees: at most 60")
+
+    def _read_table(self) -> TabulatedMotion:
+        if not self.motion_table:
+            raise CaseError("motion_table", "forcing = \"table\" needs a CSV file "
+                                            "(columns t, x, y, theta)")
+        table = TabulatedMotion.from_csv(Path(self.motion_table), pivot=self.roll_axis,
+                                         angle_unit=self.table_angle_unit)
+        if table.times[0] > 0:
+            raise CaseError("motion_table", f"the table starts at t = {table.times[0]} s; it "
+                                            f"must start at or before 0")
+        return table
+
+    # --- linear theory and scales ------------------------------------------------
+
+    @property
+    def depth(self) -> float:
+        """h, the still-water depth [m]."""
+        return self.filling * self.breadth
+
+    @property
+    def dx(self) -> float:
+        return self.breadth / self.resolution
+
+    @property
+    def natural_period(self) -> float:
+        """T1, the first natural period of linear theory [s]."""
+        return float(natural_period(1, self.breadth, self.depth, self.gravity))
+
+    @property
+    def forcing_period(self) -> float:
+        """T [s]: ``period``, else period_ratio T1 (for table and free motion: T1)."""
+        if self.forcing in ("table", "none"):
+            return self.period if self.period is not None else self.natural_period
+        return self.period if self.period is not None else self.period_ratio * self.natural_period
+
+    @property
+    def reference_speed(self) -> float:
+        """2 sqrt(g h): the speed of a bore running up a wall from depth h (the dam-break
+        front speed), an upper bound of the flow speeds of violent sloshing; it also keeps
+        the compressibility error of the sloshing frequencies (about g h / c0^2) near
+        0.25 % at c_factor = 10."""
+        return 2.0 * math.sqrt(self.gravity * self.depth)
+
+    @property
+    def time_scale(self) -> float:
+        """The forcing period T: times are reported in periods."""
+        return self.forcing_period
+
+    @property
+    def default_t_end(self) -> float:
+        return self.t_end_periods * self.forcing_period
+
+    @property
+    def default_probe_interval(self) -> float:
+        return self.forcing_period / 200.0
+
+    @property
+    def default_output_interval(self) -> float:
+        # an eighth of a period: the half-period panels of the vorticity figure
+        return self.forcing_period / 8.0
+
+    def linear_theory(self) -> LinearSloshing:
+        return LinearSloshing(self.breadth, self.depth, self.gravity, self.scheme.rho0)
+
+    # --- motion and geometry -----------------------------------------------------
+
+    def motion_law(self) -> Motion:
+        period = self.forcing_period
+        ramp = self.ramp_periods * period
+        if self.forcing == "sway":
+            return HarmonicMotion.sway(self.sway_amplitude, period, ramp, self.ramp_shape,
+                                       pivot=self.roll_axis)
+        if self.forcing == "roll":
+            return HarmonicMotion.roll(math.radians(self.roll_amplitude), period,
+                                       self.roll_axis, ramp, self.ramp_shape)
+        if self.forcing == "table":
+            return self._table
+        # at rest; the pivot is still where the moment is taken
+        return HarmonicMotion(pivot=self.roll_axis)
+
+    def motion(self) -> Motion | None:
+        return self.motion_law()
+
+    def _fluid(self) -> ParticleSet:
+        """Water at rest: a lattice of L/dx columns whose rows are stretched to fill the
+        depth h exactly (h/dx need not be an integer: rounding the row count would change
+        the filling, by half a spacing at L/dx = 50 for h = 0.35 L), with the Tait density
+        of its pressure and the mass of its cell. With an initial tilt each column is
+        stretched further to its surface h + a cos(pi x / L), and the pressure is linear
+        theory's for that first mode at rest: rho g (h - y) + rho g a cos(k x) cosh(k y) /
+        cosh(k h)."""
+        dx, rho0, g = self.dx, self.scheme.rho0, self.gravity
+        h, L = self.depth, self.breadth
+        rows = max(1, round(h / dx))
+        x, y = block(0.0, 0.0, L, rows * dx, dx)
+        k = math.pi / L
+        surface = h + self.initial_tilt * np.cos(k * x)
+        stretch = surface / (rows * dx)
+        y = y * stretch
+        p = rho0 * g * (surface - y)
+        if self.initial_tilt != 0.0:
+            p = rho0 * g * (h - y) + rho0 * g * self.initial_tilt * np.cos(k * x) \
+                * np.cosh(k * y) / np.cosh(k * h)
+        gamma, c0 = self.scheme.gamma, self.c0
+        rho = rho0 * (1.0 + gamma * p / (rho0 * c0**2)) ** (1.0 / gamma)
+        zeros = np.zeros(len(x))
+        return ParticleSet(x=x, y=y, u=zeros, v=zeros.copy(), rho=rho, p=p,
+                           m=rho * dx * dx * stretch, kind=np.full(len(x), FLUID))
+
+    def particles(self) -> ParticleSet:
+        tank = walls(*box_walls(0.0, 0.0, self.breadth, self.tank_height, self.dx,
+                                self.scheme.wall_layers(), top=self.lid),
+                     self.scheme.rho0, kind=BODY)
+        return ParticleSet.concatenate([self._fluid(), tank])
+
+    def domain(self) -> Domain:
+        """The box the tank sweeps over its whole motion, with two spacings to spare, so
+        that a moving tank never leaves it. An open tank gets room for splashes above."""
+        outer = (self.scheme.wall_layers() + 0.5) * self.dx
+        top = self.tank_height + (outer if self.lid else self.tank_height)
+        corners_x = np.array([-outer, self.breadth + outer, self.breadth + outer, -outer])
+        corners_y = np.array([-outer, -outer, top, top])
+        law = self.motion_law()
+        horizon = self.ramp_periods * self.forcing_period + 2.0 * self.forcing_period
+        if isinstance(law, TabulatedMotion):
+            horizon = max(horizon, law.times[-1])
+        lo, hi = np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf])
+        for q in law.excursion(horizon):
+            x, y = law.to_world(q, corners_x, corners_y)
+            lo = np.minimum(lo, [x.min(), y.min()])
+            hi = np.maximum(hi, [x.max(), y.max()])
+        pad = 2.0 * self.dx
+        return Domain(lo=tuple(float(v) for v in lo - pad), hi=tuple(float(v) for v in hi + pad))
+
+    # --- probes ------------------------------------------------------------------
+
+    def elevation_probe_positions(self) -> dict[str, float]:
+        """Probe name -> x in the tank frame of every elevation probe."""
+        d = self.wall_probe_distance
+        positions = {"eta_left": d, "eta_right": self.breadth - d}
+        positions.update({f"eta_x{x:.3f}": x for x in self.elevation_probes})
+        return positions
+
+    def pressure_probe_positions(self) -> dict[str, tuple[float, float]]:
+        positions = {}
+        for y in self.pressure_probes:
+            positions[f"p_left_y{y:.3f}"] = (0.0, y)
+            positions[f"p_right_y{y:.3f}"] = (self.breadth, y)
+        return positions
+
+    @property
+    def runup_band(self) -> float:
+        """Width of the band along each wall in which the highest fluid is the run-up."""
+        return 2.0 * self.dx
+
+    def probes(self) -> list[Probe]:
+        H = self.tank_height
+        probes = [Probe.body_elevation(name, x, 0.0, H)
+                  for name, x in self.elevation_probe_positions().items()]
+        probes += [Probe.body_runup("runup_left", 0.0, self.runup_band),
+                   Probe.body_runup("runup_right", self.breadth - self.runup_band,
+                                    self.runup_band)]
+        probes += [Probe.body_pressure(name, x, y)
+                   for name, (x, y) in self.pressure_probe_positions().items()]
+        return probes + Probe.body_loads() + Probe.body_motion() + Probe.energies() \
+            + Probe.dissipation()
+
+    # --- comparison with linear theory -------------------------------------------
+
+    def has_linear_theory(self) -> bool:
+        """Linear theory here covers horizontal motion of a tank starting at rest."""
+        return self.forcing in ("sway", "none") and self.initial_tilt == 0.0
+
+    def linear_response(self, times: np.ndarray):
+        """The linear modal solution driven from rest by the tank acceleration this
+        scene applies (ramp included): (theory, modal response)."""
+        if not self.has_linear_theory():
+            raise ValueError(f"no linear theory for forcing = {self.forcing!r} with an "
+                             f"initial tilt of {self.initial_tilt} m")
+        theory = self.linear_theory()
+        law = self.motion_law()
+        response = theory.modal_response(np.asarray(times, dtype=float),
+                                         lambda t: law.acceleration(t)[..., 0])
+        return theory, response
+
+    def linear_elevations(self, times: np.ndarray) -> dict[str, np.ndarray]:
+        """Linear free-surface elevation above the still level at every elevation probe
+        (probe name -> series), to compare with the probe minus the depth h."""
+        theory, response = self.linear_response(times)
+        names, xs = zip(*self.elevation_probe_positions().items())
+        zeta = theory.elevation(response, np.array(xs))
+        return {name: zeta[:, k] for k, name in enumerate(names)}
+
+    def linear_force(self, times: np.ndarray) -> np.ndarray:
+        """Linear horizontal force of the fluid on the tank [N/m]: -M a plus the sloshing
+        modes' part (pysph_f.linear_sloshing)."""
+        theory, response = self.linear_response(times)
+        return theory.horizontal_force_on_tank(response)
+
+    def linear_amplitudes(self) -> dict[str, float]:
+        """Steady-state amplitude of the linear elevation at every elevation probe under
+        the sway without its ramp [m] (probe name -> amplitude): the scale of the
+        elevation errors."""
+        theory = self.linear_theory()
+        period, amplitude = self.forcing_period, self.sway_amplitude
+        beta, rate = theory.steady_modal_state(amplitude, period)
+        times = np.linspace(0.0, period, 401)
+        omega = 2.0 * math.pi / period
+        response = theory.modal_response(
+            times, lambda t: -amplitude * omega**2 * np.sin(omega * t),
+            initial_beta=beta, initial_rate=rate)
+        names, xs = zip(*self.elevation_probe_positions().items())
+        zeta = theory.elevation(response, np.array(xs))
+        return {name: float(np.abs(zeta[:, k]).max()) for k, name in enumerate(names)}
+
+    def linear_elevation_errors(self, times: np.ndarray,
+                                probes: dict[str, np.ndarray]) -> dict[str, float]:
+        """RMS over the samples of (probe - h - linear elevation), over the probe's
+        steady linear amplitude, for every elevation probe in ``probes``."""
+        linear = self.linear_elevations(times)
+        amplitudes = self.linear_amplitudes()
+        return {name: float(np.sqrt(np.mean((probes[name] - self.depth - linear[name]) ** 2))
+                            / amplitudes[name])
+                for name in linear if name in probes}
+
+    def linear_force_error(self, times: np.ndarray, force_x: np.ndarray,
+                           window: float | None = None) -> float:
+        """RMS of (force - linear force) over the RMS of the linear force, both smoothed
+        by a centred running mean over ``window`` (default T/20: the acoustic ringing of
+        a weakly compressible run is no sloshing load)."""
+        window = self.forcing_period / 20.0 if window is None else window
+        linear = self.linear_force(times)
+        difference = moving_average(times, force_x - linear, window)
+        return float(np.sqrt(np.mean(difference**2)
+                             / np.mean(moving_average(times, linear, window) ** 2)))
+
+    def free_decay(self, times: np.ndarray, elevation: np.ndarray) -> dict:
+        """Period and damping of a free oscillation (initial_tilt) from an elevation probe:
+        the mean spacing of its upward crossings of the still level, against T1 of linear
+        theory, and the mean decrement of its half-period extremes, as the share of the
+        amplitude lost per period."""
+        eta = np.asarray(elevation) - self.depth
+        rising = crossings(times, eta)
+        period = float(np.mean(np.diff(rising))) if len(rising) > 1 else math.nan
+        _, extremes = extrema_between_crossings(times, eta)
+        amplitude = np.abs(extremes)
+        if len(amplitude) > 2:
+            # two half periods per period; the first extreme (from rest) is skipped
+            decrement = -2.0 * np.polyfit(np.arange(len(amplitude) - 1),
+                                          np.log(amplitude[1:]), 1)[0]
+        else:
+            decrement = math.nan
+        return {"period": period, "natural_period": self.natural_period,
+                "period_error": period / self.natural_period - 1.0,
+                "periods_measured": len(rising) - 1,
+                "damping_per_period": float(1.0 - math.exp(-decrement)),
+                "amplitudes": amplitude.tolist()}
+
+    # --- reporting ---------------------------------------------------------------
+
+    def highlights(self) -> dict:
+        """The derived quantities ``pysph-f cases`` prints."""
+        values = {"h": self.depth, "T1": self.natural_period, "T": self.forcing_period,
+                  "T/T1": self.forcing_period / self.natural_period}
+        if self.forcing == "sway":
+            values["A/L"] = self.sway_amplitude / self.breadth
+        return values
+
+    def summary(self) -> dict:
+        return {**super().summary(), "natural_period_T1": self.natural_period,
+                "forcing_period_T": self.forcing_period,
+                "period_ratio_T_over_T1": self.forcing_period / self.natural_period,
+                "depth_h": self.depth, "forcing": self.forcing}
+
+    def warnings(self) -> list[str]:
+        warnings = super().warnings()
+        if self.forcing in ("sway", "roll") and self.ramp_shape == "half_cosine" \
+                and self.ramp_periods > 0:
+            warnings.append("ramp_shape = half_cosine: the tank acceleration jumps where the "
+                            "ramp ends, a pressure spike at every wall particle")
+        if self.forcing == "sway" and self.sway_amplitude == 0.0:
+            warnings.append("sway_amplitude = 0: the tank does not move")
+        if self.forcing == "roll" and self.roll_amplitude == 0.0:
+            warnings.append("roll_amplitude = 0: the tank does not move")
+        return warnings
+
+
+def energy_residual(probes, with_wall_work: bool = False) -> np.ndarray:
+    """R(t) = [E(t) - E(0)] - W(t) + D_viscous(t) + D_diffusive(t) from the energy-budget
+    probes (E = kinetic + potential + elastic energy of the fluid, W the work of the
+    tank): what the budget does not account for, the wall condition's and the time
+    stepping's own error [J/m]. With ``with_wall_work`` the wall condition's work, which
+    the core sums too, is subtracted as well: what remains is the time stepping's."""
+    energy = probes["kinetic_energy"] + probes["potential_energy"] + probes["elastic_energy"]
+    residual = energy - energy[0] - probes["work"] + probes["viscous_dissipation"] \
+        + probes["diffusive_dissipation"]
+    return residual - probes["wall_work"] if with_wall_work else residual
