@@ -16,15 +16,18 @@ its figures come from `pysph-f plot`; a finished run is not run again. The runs:
   elevations against the linear modal solution, over the steady linear amplitude; the
   horizontal force against linear theory (RMS over RMS); the energy residual.
 - second_<L/dx>: another tank, filling and period: L = 0.8 m, h = 0.2 L (below the
-  critical depth, hard-spring), A = 0.005 L, T = 0.8 T1 (above resonance), 10 periods.
+  critical depth, hard-spring), A = 0.005 L, T = 0.8 T1 (above resonance), 10 periods,
+  at L/dx = 50 and 100.
 - violent_<L/dx>: the source paper's case (h = 0.35 L, A = 0.05 L, T = 0.945 T1) at
   L/dx = 50 and 100 for 30 periods and L/dx = 200 for 10: failures, particles through
   a wall, the energy residual over the first 10 periods, run-up events at both walls.
 - roll_90: the sloshing-roll case (SPHERIC Test 10 geometry, 4 degrees at T1).
 
-Run costs (2 cores): natural 200 ~25 min, linear 200 ~45 min, violent 200 ~50 min; the
-whole set about 4 hours. Timings in the report are from these runs (a shared machine:
-see benchmarks/sloshing_cost.py for the clean cost measurement).
+The runs use the built-in cases' scheme (pure delta-SPH, h/dx = 2) and let the still
+water settle for 2 T1 first. Run costs (2 cores): natural 200 ~40 min, linear 200 ~80
+min, violent 200 ~60 min; the whole set about 4 hours. Timings in the report are from
+these runs, on a machine that was doing other work too: benchmarks/sloshing_cost.py
+measures the cost alone.
 """
 
 from __future__ import annotations
@@ -54,7 +57,7 @@ RUNS = {
        for n in (50, 100, 200)},
     **{f"linear_{n}": ("sloshing-linear", [f"scene.resolution={n}"]) for n in (50, 100, 200)},
     **{f"second_{n}": ("sloshing-linear", [f"scene.resolution={n}", *SECOND])
-       for n in (50, 100, 200)},
+       for n in (50, 100)},
     "violent_50": ("sloshing", ["scene.resolution=50", "scene.t_end_periods=30"]),
     "violent_100": ("sloshing", ["scene.resolution=100", "scene.t_end_periods=30"]),
     "violent_200": ("sloshing", ["scene.resolution=200", "scene.t_end_periods=10"]),

@@ -127,6 +127,9 @@ def _command_run(args) -> int:
                                                  f"--restart {directory.path}, or pass --overwrite")
         if args.overwrite and directory.figures.is_dir():
             shutil.rmtree(directory.figures)
+        note = case.scene.preparation_note()
+        if note and not args.quiet:
+            _say(f"{case.name}: {note}")
         result = start_run(case, directory.path, progress_for(case))
 
     summary = result.summary

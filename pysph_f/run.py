@@ -222,11 +222,10 @@ def restart_run(out_dir, overrides: list[str] = (),
     apply_overrides(document, overrides)
     case = case_from_document(document, document["case"]["name"])
 
-    solver = case.scene.solver(case.run.probe_interval)
+    solver = case.scene.solver(case.run.probe_interval, particles=checkpoint.particles)
     if solver.series.names != checkpoint.probe_names:
         raise CaseError("probes", f"the checkpoint's probes {checkpoint.probe_names} differ "
                                   f"from the scene's {solver.series.names}")
-    solver.particles = checkpoint.particles
     solver.set_clock(**checkpoint.clock)
     solver.series.append(checkpoint.probe_times, checkpoint.probe_values)
     solver.stats = StepStats(**state["stats"])

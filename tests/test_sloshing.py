@@ -15,6 +15,7 @@ from pysph_f.lattice import block, box_walls
 from pysph_f.particles import BODY as BODY_KIND
 from pysph_f.probes import Probe
 from pysph_f.scenes import SloshingTank
+from pysph_f.post.sph import KernelSpec, kernel_pairs
 from pysph_f.scenes.building import still_water, walls
 
 
@@ -86,8 +87,8 @@ def test_domain_holds_the_tank_over_its_whole_motion():
 
 
 def test_initial_tilt_is_the_first_mode_with_its_mass():
-    tank = SloshingTank(resolution=40, forcing="none", initial_tilt=0.02)
-    particles = tank.particles()
+    tank = SloshingTank(resolution=40, forcing="none", initial_tilt=0.02, settle_periods=0)
+    particles = tank.initial_particles()
     fluid = particles.kind == FLUID
     assert particles.m[fluid].sum() == pytest.approx(
         tank.scheme.rho0 * tank.breadth * tank.depth, rel=2e-3)
@@ -242,34 +243,101 @@ def test_violent_case_runs_clean_and_its_energy_budget_closes():
                                atol=1e-12)
 
 
+def ringing(times, values, lo, hi, half_window):
+    """RMS over (lo, hi) of the signal about its local cubic (least squares over
+    +-half_window): the sloshing load is smooth on that scale, acoustic ringing is not."""
+    residuals = []
+    for k in np.flatnonzero((times > lo) & (times < hi)):
+        window = np.abs(times - times[k]) <= half_window
+        residuals.append(values[k] - np.polyfit(times[window] - times[k], values[window], 3)[-1])
+    return float(np.sqrt(np.mean(np.square(residuals))))
+
+
 def test_ramp_end_spike_only_with_the_half_cosine_ramp():
     """The Adami wall pressure takes the wall's acceleration: where the half-cosine ramp
     ends a quarter period off a zero of sin, the tank acceleration jumps by
     (pi / T_r)^2 A / 2 and the wall pressure rings acoustically; with the smoothstep it
     does not. Measured on the horizontal force (the wall pressure integrated over the
-    walls, free of the vertical acoustic mode that the initial state rings with in
-    both runs): the RMS of the force about its least-squares cubic (the sloshing load is
-    smooth on that scale, the acoustic ringing is not) over the quarter period before
-    and after the ramp's end. Half-cosine: the ringing jumps up there, by a tenth of
-    the rigid-body force jump M (pi / T_r)^2 A / 2 or more; smoothstep: it does not
-    change (measured: 3.35 N before, 3.33 N after; half-cosine 3.2 N, 13.6 N)."""
-    ringing = {}
+    walls, free of the vertical acoustic mode of the water column) as its ringing about
+    a local cubic over 0.04 T, in the quarter period after the ramp's end, against the
+    rigid-body force jump M (pi / T_r)^2 A / 2 = 107 N/m (measured: half-cosine 8.0,
+    smoothstep 0.66 N/m)."""
+    after = {}
     for shape in ("smoothstep", "half_cosine"):
         tank = SloshingTank(resolution=30, ramp_periods=0.75, ramp_shape=shape,
                             t_end_periods=1.0)
         solver = tank.solver(probe_interval=tank.forcing_period / 2000)
         solver.advance_to(tank.default_t_end)
-        t, force = solver.series.times, solver.series["force_x"]
         period = tank.forcing_period
-        ramp_end = 0.75 * period
-        ringing[shape] = []
-        for lo, hi in ((ramp_end - 0.25 * period, ramp_end), (ramp_end, ramp_end + 0.25 * period)):
-            window = (t > lo) & (t < hi)
-            smooth = np.polyval(np.polyfit(t[window], force[window], 3), t[window])
-            ringing[shape].append(float(np.sqrt(np.mean((force[window] - smooth) ** 2))))
+        ramp_end, half = 0.75 * period, 0.02 * period
+        after[shape] = ringing(solver.series.times, solver.series["force_x"], ramp_end,
+                               ramp_end + 0.25 * period - half, half)
     mass = tank.scheme.rho0 * tank.breadth * tank.depth
     jump = mass * 0.5 * (math.pi / ramp_end) ** 2 * tank.sway_amplitude
-    (smooth_before, smooth_after), (cosine_before, cosine_after) = ringing.values()
-    assert cosine_after > 0.1 * jump and cosine_after > 2.5 * cosine_before
-    assert smooth_after < 1.5 * smooth_before
-    assert cosine_after > 2.5 * smooth_after
+    assert after["half_cosine"] > 0.05 * jump
+    assert after["smoothstep"] < 0.01 * jump
+    assert after["half_cosine"] > 5 * after["smoothstep"]
+
+
+def test_wall_pressure_carries_the_wall_acceleration():
+    """Adami, Hu & Adams (2012): the pressure of a wall particle is extrapolated from the
+    fluid with the wall's own acceleration, p_w = sum_f W [p_f + rho_f (g - a_w) .
+    (x_w - x_f)] / sum_f W. Recomputed here from the returned state of a tank
+    accelerating uniformly (a = 0.1 g, its water tilted to the matching equilibrium):
+    the core's wall pressures equal it to round-off. Left out, a_w would change them
+    by rho a (x_w - x_f), up to 2 dx rho a. The force of the water on the tank is
+    -M a on average."""
+    dx, rho0, g, a = 0.02, 1000.0, 9.81, 0.1 * 9.81
+    L, h, H = 1.0, 0.35, 0.8
+    scheme, c0 = Scheme(), 40.0
+    x, y = block(0.0, 0.0, L, h, dx)
+    surface = h - (a / g) * (x - 0.5 * L)
+    y = y * surface / h
+    p = rho0 * g * (surface - y)
+    rho = rho0 * (1 + scheme.gamma * p / (rho0 * c0**2)) ** (1 / scheme.gamma)
+    zeros = np.zeros(len(x))
+    fluid = ParticleSet(x=x, y=y, u=zeros, v=zeros.copy(), rho=rho, p=p,
+                        m=rho * dx * dx * surface / h, kind=np.full(len(x), FLUID))
+    tank = walls(*box_walls(0.0, 0.0, L, H, dx, scheme.wall_layers(), top=True), rho0,
+                 kind=BODY)
+    times = np.arange(-1.0, 1.0 + 1e-9, 0.005)
+    motion = TabulatedMotion(times=tuple(times),
+                             values=tuple((0.5 * a * t * t, 0.0, 0.0) for t in times))
+    solver = Solver(ParticleSet.concatenate([fluid, tank]), scheme, dx, c0,
+                    Domain((-0.2, -0.2), (2.0, 1.2)), motion=motion,
+                    probes=Probe.body_loads(), probe_interval=0.005)
+    solver.advance_to(0.2)
+    ps = solver.particles
+    wet = (ps.kind == BODY) & (ps.p != 0)        # dry wall particles take p = 0
+    pairs = kernel_pairs(ps.x[wet], ps.y[wet], ps.x[ps.kind == FLUID], ps.y[ps.kind == FLUID],
+                         np.ones(ps.n_fluid), KernelSpec(scheme.kernel, scheme.h_ratio * dx))
+    i, j = pairs.pairs.i, pairs.pairs.j
+    rho_f, p_f = ps.rho[ps.kind == FLUID][j], ps.p[ps.kind == FLUID][j]
+    extrapolated = p_f + rho_f * (-a * pairs.pairs.dx - g * pairs.pairs.dy)
+    expected = pairs.sum(pairs.w * extrapolated) / pairs.sum(pairs.w)
+    assert wet.sum() > 100
+    np.testing.assert_allclose(ps.p[wet], expected, rtol=1e-9, atol=1e-9 * rho0 * g * h)
+    mass = ps.m[ps.kind == FLUID].sum()
+    assert np.mean(solver.series["force_x"]) == pytest.approx(-mass * a, rel=3e-2)
+
+
+def test_roll_case_runs_and_its_probes_follow_the_tank():
+    """The built-in rolling tank (SPHERIC Test 10 geometry, 4 degrees at T1) for one
+    period at L/dx = 30: it runs, the recorded roll is the law's, the water stays in the
+    tank, and the wall elevations, read along lines that tilt with the tank, stay
+    within the tank."""
+    case = load_case("sloshing-roll", ["scene.resolution=30", "scene.t_end_periods=1",
+                                       "scene.settle_periods=0.5"])
+    tank = case.scene
+    solver = tank.solver()
+    solver.advance_to(case.run.t_end)
+    s = solver.series
+    law = tank.motion_law()
+    np.testing.assert_allclose(s["body_theta"], law.position(s.times)[:, 2], atol=1e-12)
+    assert np.degrees(np.max(np.abs(s["body_theta"]))) > 3.0      # through the ramp
+    fluid = solver.particles.kind == FLUID
+    x, y = law.to_body(law.position(solver.t), solver.particles.x[fluid],
+                       solver.particles.y[fluid])
+    assert x.min() > 0 and x.max() < tank.breadth and 0 < y.min() and y.max() < tank.tank_height
+    for wall in ("eta_left", "eta_right"):
+        assert np.all((s[wall] > 0) & (s[wall] <= tank.tank_height))

@@ -3,7 +3,8 @@
 Each variant changes one option of the default scheme (Wendland C2, h/dx = 1.5,
 Antuono diffusion with delta = 0.1, alpha = 0.01, no re-initialisation, CFL 0.25),
 so the plots show what each choice buys; one more combines the two cheapest choices
-that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4). The
+that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4), and one
+the sloshing cases use (h/dx = 2 without artificial viscosity: pure delta-SPH). The
 quintic spline runs at h/dx = 1.2: its support is 3h, so that h keeps about as many
 neighbours (support 3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather than
 2.25 times as many.
@@ -39,6 +40,7 @@ VARIANTS = {v.name: v for v in [
     Variant("cfl0.125", {"cfl": 0.125}),
     Variant("cfl0.4", {"cfl": 0.4}),
     Variant("molteni_cfl0.4", {"diffusion": "molteni", "cfl": 0.4}),
+    Variant("h2.0_alpha0", {"h_ratio": 2.0, "alpha": 0.0}),
 ]}
 
 
@@ -65,7 +67,7 @@ PRESETS = {
     # about a minute on 2 cores
     "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40), "sloshing": (20,)},
                     ("default", "cubic_spline", "h1.2", "no_diffusion", "reinit_shepard",
-                     "cfl0.4")),
+                     "cfl0.4", "h2.0_alpha0")),
     # about 40 minutes on 2 cores (one process per run, one thread each)
     "full": Preset("full", {"hydrostatic": (10, 20, 40), "front": (20, 40, 80),
                             "pressure": (20, 40), "sloshing": (25, 50)},

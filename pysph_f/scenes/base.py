@@ -72,6 +72,11 @@ class Scene(ABC):
         """Snapshot interval when the case gives none [s]; None: a fiftieth of the run."""
         return None
 
+    def preparation_note(self) -> str | None:
+        """What building the initial state does besides placing particles, for the
+        command line to say before it runs (None: nothing)."""
+        return None
+
     def highlights(self) -> dict:
         """Derived quantities worth a line in ``pysph-f cases`` (name -> value)."""
         return {}
@@ -80,9 +85,18 @@ class Scene(ABC):
         """Prescribed motion of the body particles, if any."""
         return None
 
-    def solver(self, probe_interval: float | None = None) -> Solver:
+    def initial_particles(self) -> ParticleSet:
+        """The state a run starts from: particles(), unless a scene prepares it further
+        (the sloshing tank lets its still water settle first)."""
+        return self.particles()
+
+    def solver(self, probe_interval: float | None = None,
+               particles: ParticleSet | None = None) -> Solver:
+        """A solver from t = 0 on the scene's initial state, or on ``particles`` (a
+        restart's checkpoint: then no initial state is built)."""
         interval = self.default_probe_interval if probe_interval is None else probe_interval
-        return Solver(self.particles(), self.scheme, self.dx, self.c0, self.domain(),
+        return Solver(self.initial_particles() if particles is None else particles,
+                      self.scheme, self.dx, self.c0, self.domain(),
                       gravity=(0.0, -self.gravity), motion=self.motion(),
                       probes=self.probes(), probe_interval=interval)
 

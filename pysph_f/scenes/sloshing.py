@@ -38,11 +38,13 @@ from ..particles import BODY, FLUID, ParticleSet
 from ..probes import Probe
 from ..scheme import Scheme
 from ..signals import crossings, extrema_between_crossings, moving_average
-from ..solver import Domain
+from ..solver import Domain, Solver
 from .base import Scene
 from .building import walls
 
 FORCINGS = ("sway", "roll", "table", "none")
+#: velocity resets per natural period while the still water settles
+SETTLE_STEPS_PER_PERIOD = 25
 
 
 def _number(name: str, value, positive: bool = False) -> float:
@@ -79,6 +81,11 @@ class SloshingTank(Scene):
     table_angle_unit    rad or deg, the unit of the table's theta column
     initial_tilt        amplitude [m] of a first-mode surface a cos(pi x / L) at rest at
                         t = 0, with its linear-theory pressure (free-decay tests)
+    settle_periods      before t = 0 the still water settles in the tank held at rest for
+                        this many natural periods T1, its velocities zeroed every T1/25
+                        (dynamic relaxation): the run starts from the discrete equilibrium,
+                        not from the lattice, whose corners at the walls and the free
+                        surface otherwise start a spurious flow of about 0.02 sqrt(g h)
     wall_probe_distance distance of the two wall elevation probes from the walls [m]
                         (default 0.05 L)
     elevation_probes    further elevation probes, x in the tank frame [m]
@@ -109,6 +116,7 @@ class SloshingTank(Scene):
     motion_table: str = ""
     table_angle_unit: str = "rad"
     initial_tilt: float = 0.0
+    settle_periods: float = 2.0
     wall_probe_distance: float | None = None
     elevation_probes: tuple[float, ...] = ()
     pressure_probes: tuple[float, ...] | None = None
@@ -146,6 +154,9 @@ class SloshingTank(Scene):
         self.t_end_periods = _number("t_end_periods", self.t_end_periods, positive=True)
         self.gravity = _number("gravity", self.gravity, positive=True)
         self.initial_tilt = _number("initial_tilt", self.initial_tilt)
+        self.settle_periods = _number("settle_periods", self.settle_periods)
+        if not 0 <= self.settle_periods <= 100:
+            raise CaseError("settle_periods", f"must be in [0, 100], got {self.settle_periods}")
         if self.roll_axis is None:
             self.roll_axis = (0.5 * self.breadth, 0.0)
         if len(self.roll_axis) != 2:
@@ -277,36 +288,80 @@ class SloshingTank(Scene):
         return self.motion_law()
 
     def _fluid(self) -> ParticleSet:
-        """Water at rest: a lattice of L/dx columns whose rows are stretched to fill the
+        """Still water: a lattice of L/dx columns whose rows are stretched to fill the
         depth h exactly (h/dx need not be an integer: rounding the row count would change
         the filling, by half a spacing at L/dx = 50 for h = 0.35 L), with the Tait density
-        of its pressure and the mass of its cell. With an initial tilt each column is
-        stretched further to its surface h + a cos(pi x / L), and the pressure is linear
-        theory's for that first mode at rest: rho g (h - y) + rho g a cos(k x) cosh(k y) /
-        cosh(k h)."""
-        dx, rho0, g = self.dx, self.scheme.rho0, self.gravity
-        h, L = self.depth, self.breadth
+        of the hydrostatic pressure and the mass of its cell."""
+        dx, rho0, g, h = self.dx, self.scheme.rho0, self.gravity, self.depth
         rows = max(1, round(h / dx))
-        x, y = block(0.0, 0.0, L, rows * dx, dx)
-        k = math.pi / L
-        surface = h + self.initial_tilt * np.cos(k * x)
-        stretch = surface / (rows * dx)
+        x, y = block(0.0, 0.0, self.breadth, rows * dx, dx)
+        stretch = h / (rows * dx)
         y = y * stretch
-        p = rho0 * g * (surface - y)
-        if self.initial_tilt != 0.0:
-            p = rho0 * g * (h - y) + rho0 * g * self.initial_tilt * np.cos(k * x) \
-                * np.cosh(k * y) / np.cosh(k * h)
-        gamma, c0 = self.scheme.gamma, self.c0
-        rho = rho0 * (1.0 + gamma * p / (rho0 * c0**2)) ** (1.0 / gamma)
+        p = rho0 * g * (h - y)
+        rho = self._tait_density(p)
         zeros = np.zeros(len(x))
         return ParticleSet(x=x, y=y, u=zeros, v=zeros.copy(), rho=rho, p=p,
                            m=rho * dx * dx * stretch, kind=np.full(len(x), FLUID))
 
+    def _tait_density(self, p: np.ndarray) -> np.ndarray:
+        gamma, rho0 = self.scheme.gamma, self.scheme.rho0
+        return rho0 * (1.0 + gamma * p / (rho0 * self.c0**2)) ** (1.0 / gamma)
+
     def particles(self) -> ParticleSet:
+        """The geometry: still water in the tank, as built (see initial_particles)."""
         tank = walls(*box_walls(0.0, 0.0, self.breadth, self.tank_height, self.dx,
                                 self.scheme.wall_layers(), top=self.lid),
                      self.scheme.rho0, kind=BODY)
         return ParticleSet.concatenate([self._fluid(), tank])
+
+    def initial_particles(self) -> ParticleSet:
+        """The state at t = 0: the still water settled (settle_periods), then tilted to
+        the first mode (initial_tilt)."""
+        particles = self.particles()
+        if self.settle_periods > 0:
+            particles = self._settled(particles)
+        if self.initial_tilt != 0.0:
+            particles = self._tilted(particles)
+        return particles
+
+    def preparation_note(self) -> str | None:
+        if self.settle_periods <= 0:
+            return None
+        return (f"the still water settles for {self.settle_periods:g} T1 "
+                f"({self.settle_periods * self.natural_period:.3g} s) before t = 0")
+
+    def _settled(self, particles: ParticleSet) -> ParticleSet:
+        """Dynamic relaxation in the tank at rest: advance T1/25 at a time, zeroing the
+        fluid's velocities after each."""
+        rest = Solver(particles, self.scheme, self.dx, self.c0, self.domain(),
+                      gravity=(0.0, -self.gravity), motion=HarmonicMotion(pivot=self.roll_axis))
+        interval = self.natural_period / SETTLE_STEPS_PER_PERIOD
+        for k in range(1, round(self.settle_periods * SETTLE_STEPS_PER_PERIOD) + 1):
+            rest.advance_to(k * interval)
+            fluid = rest.particles.kind == FLUID
+            rest.particles.u[fluid] = 0.0
+            rest.particles.v[fluid] = 0.0
+        return rest.particles
+
+    def _tilted(self, particles: ParticleSet) -> ParticleSet:
+        """The fluid's columns stretched to the first-mode surface h + a cos(k x), k = pi/L,
+        at rest, with linear theory's pressure for that mode, rho g (h - y) + rho g a
+        cos(k x) cosh(k y) / cosh(k h), and each particle's volume stretched with it."""
+        particles = particles.copy()
+        fluid = particles.kind == FLUID
+        h, k, a = self.depth, math.pi / self.breadth, self.initial_tilt
+        rho0, g = self.scheme.rho0, self.gravity
+        x = particles.x[fluid]
+        stretch = 1.0 + a * np.cos(k * x) / h
+        y = particles.y[fluid] * stretch
+        p = rho0 * g * (h - y) + rho0 * g * a * np.cos(k * x) * np.cosh(k * y) / np.cosh(k * h)
+        rho = self._tait_density(p)
+        volume = particles.m[fluid] / particles.rho[fluid] * stretch
+        particles.y[fluid] = y
+        particles.p[fluid] = p
+        particles.rho[fluid] = rho
+        particles.m[fluid] = rho * volume
+        return particles
 
     def domain(self) -> Domain:
         """The box the tank sweeps over its whole motion, with two spacings to spare, so

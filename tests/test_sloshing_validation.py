@@ -1,0 +1,104 @@
+"""Validation of the sloshing tank against linear theory (slow: minutes each; run with
+``python -m pytest -m slow``). Each test names its reference and its tolerance; the
+full resolution ladder (L/dx = 50, 100, 200) is benchmarks/sloshing_validation.py.
+
+Reference: linear potential theory of a rectangular tank (pysph_f.linear_sloshing,
+checked against cases/reference/sloshing_linear_natural_frequencies.csv): natural
+periods, and the odd modes driven from rest by the tank acceleration the run applied.
+The cases use the built-in files' scheme (pure delta-SPH, h/dx = 2) and settle the
+still water for 2 T1 first.
+"""
+
+import numpy as np
+import pytest
+
+from pysph_f import set_threads
+from pysph_f.cases import load_case
+from pysph_f.particles import FLUID
+from pysph_f.scenes.sloshing import energy_residual
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(autouse=True)
+def two_threads():
+    set_threads(2)
+
+
+def run_case(name: str, overrides: list[str]):
+    case = load_case(name, overrides)
+    solver = case.scene.solver()
+    solver.advance_to(case.run.t_end)
+    probes = {probe: solver.series[probe] for probe in solver.series.names}
+    return case.scene, solver, probes
+
+
+def test_natural_period_of_the_first_mode():
+    """Free first mode (tilt 0.01 L, h = 0.35 L, L/dx = 100, 6 periods): the period from
+    the upward crossings of the wall elevation within 1 % of T1 (linear theory; the
+    amplitude correction at 0.01 L is far smaller). Measured: -0.63 % without the
+    settling, L/dx = 100. The amplitude lost per period stays under 3 % (1.8 %
+    measured; the project's default scheme, alpha = 0.01 at h/dx = 1.5, loses 6.6 %)."""
+    scene, solver, probes = run_case("sloshing", ["scene.resolution=100",
+                                                  'scene.forcing="none"',
+                                                  "scene.initial_tilt=0.01",
+                                                  "scene.t_end_periods=6"])
+    decay = scene.free_decay(solver.series.times, probes["eta_left"])
+    print(f"period {decay['period']:.5f} s, T1 {decay['natural_period']:.5f} s, error "
+          f"{100 * decay['period_error']:+.3f} %, damping "
+          f"{100 * decay['damping_per_period']:.2f} % per period")
+    assert decay["periods_measured"] >= 5
+    assert abs(decay["period_error"]) < 0.01
+    assert decay["damping_per_period"] < 0.03
+
+
+@pytest.mark.parametrize("overrides", [
+    [],
+    # another tank, filling and period: L = 0.8 m, h = 0.2 L (hard-spring), T = 0.8 T1
+    ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
+     "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"],
+], ids=["h0.35L_T1.3T1", "L0.8_h0.2L_T0.8T1"])
+def test_forced_sway_against_linear_theory(overrides):
+    """A = 0.005 L from rest with a two-period ramp, 10 periods, L/dx = 100: the wall
+    elevations against the linear modal solution for the applied acceleration, RMS
+    under 10 % of the steady linear amplitude; the horizontal force (smoothed over T/20)
+    within 10 % RMS of linear theory's (-M a plus the modes' part); the energy budget's
+    residual (the wall condition's work and the time stepping) under 2 % of the tank's
+    work, and under 1e-5 of it once the wall condition's work, summed by the core, is
+    taken out. No fluid particle leaves the tank."""
+    scene, solver, probes = run_case("sloshing-linear", ["scene.resolution=100", *overrides])
+    times = solver.series.times
+    elevation = scene.linear_elevation_errors(times, probes)
+    force = scene.linear_force_error(times, probes["force_x"])
+    work = np.max(np.abs(probes["work"]))
+    residual = np.max(np.abs(energy_residual(probes))) / work
+    stepping = np.max(np.abs(energy_residual(probes, with_wall_work=True))) / work
+    print(f"elevation RMS / amplitude {elevation}, force {force:.4f}, residual {residual:.4f}"
+          f" of the work ({stepping:.2e} without the wall condition's)")
+    fluid = solver.particles.kind == FLUID
+    law = scene.motion_law()
+    x, y = law.to_body(law.position(solver.t), solver.particles.x[fluid],
+                       solver.particles.y[fluid])
+    assert x.min() > 0 and x.max() < scene.breadth and y.min() > 0
+    assert max(elevation.values()) < 0.10
+    assert force < 0.10
+    assert stepping < 1e-5
+    assert residual < 0.02
+
+
+def test_violent_case_runs_clean():
+    """The source paper's case (h = 0.35 L, A = 0.05 L, T = 0.945 T1) at L/dx = 50 for 10
+    periods: no failure, no fluid particle through a wall, the run-up reaches the lid
+    (breaking), and the energy budget closes to within 1e-5 of the tank's work once the
+    wall condition's work is counted."""
+    scene, solver, probes = run_case("sloshing", ["scene.resolution=50",
+                                                  "scene.t_end_periods=10"])
+    assert solver.t == pytest.approx(10 * scene.forcing_period)
+    fluid = solver.particles.kind == FLUID
+    law = scene.motion_law()
+    x, y = law.to_body(law.position(solver.t), solver.particles.x[fluid],
+                       solver.particles.y[fluid])
+    assert x.min() > 0 and x.max() < scene.breadth and 0 < y.min() and y.max() < 1.0
+    assert np.nanmax(probes["runup_right"]) > 0.9 * scene.tank_height
+    work = np.max(np.abs(probes["work"]))
+    assert np.max(np.abs(energy_residual(probes, with_wall_work=True))) < 1e-5 * work
