@@ -8,9 +8,9 @@ Each run is a `pysph-f run` folder under --runs (default runs/sloshing_validatio
 its figures come from `pysph-f plot`; a finished run is not run again. The runs:
 
 - natural_<L/dx>: free decay of a first-mode tilt of 0.01 L, h = 0.35 L, 6 periods, at
-  L/dx = 50, 100, 200: the period from the upward crossings of the left wall elevation
-  against T1 of linear theory; the amplitude lost per period, and which stabilising
-  term took the energy (the budget's viscous and diffusive dissipation).
+  L/dx = 50, 100, 200: the period and decay rate of the wall elevations (least-squares
+  fit of a decaying cosine) against T1 of linear theory; which term took the energy
+  (the budget's viscous and diffusive dissipation and the wall condition's work).
 - linear_<L/dx>: the built-in sloshing-linear case (A = 0.005 L, T = 1.3 T1, h = 0.35 L,
   10 periods from rest, two-period ramp) at L/dx = 50, 100, 200: RMS of the wall
   elevations against the linear modal solution, over the steady linear amplitude; the
@@ -123,13 +123,25 @@ def describe(folder: Path, name: str) -> list[str]:
              f"{summary['status']}, t = {summary['t'] / scene.forcing_period:.3g} periods",
              cost_line(run)]
     if name.startswith("natural"):
-        decay = scene.free_decay(probes.times, probes["eta_left"])
-        dissipated = probes["viscous_dissipation"][-1], probes["diffusive_dissipation"][-1]
-        lines += [f"  period {decay['period']:.5f} s over {decay['periods_measured']} periods, "
-                  f"T1 = {decay['natural_period']:.5f} s: {100 * decay['period_error']:+.3f} %",
-                  f"  amplitude lost per period {100 * decay['damping_per_period']:.2f} %; "
-                  f"energy taken by the artificial viscosity {dissipated[0]:.4g} J/m, by the "
-                  f"density diffusion {dissipated[1]:.4g} J/m"]
+        decays = [scene.free_decay(probes.times, probes[wall]) for wall in ("eta_left",
+                                                                            "eta_right")]
+        periods = decays[0]["periods_measured"]
+        energy = sum(probes[term] for term in ("kinetic_energy", "potential_energy",
+                                               "elastic_energy"))
+        # the mode's energy at rest: rho g a^2 L / 4 for a cos(pi x / L)
+        mode = scene.scheme.rho0 * scene.gravity * scene.initial_tilt**2 * scene.breadth / 4
+        lost = (energy[0] - energy[-1]) / mode / periods
+        lines += [f"  period (fit of a decaying cosine, left / right wall) "
+                  f"{decays[0]['period']:.5f} / {decays[1]['period']:.5f} s over "
+                  f"{periods:.1f} periods, T1 = {decays[0]['natural_period']:.5f} s: "
+                  f"{100 * decays[0]['period_error']:+.3f} / "
+                  f"{100 * decays[1]['period_error']:+.3f} %",
+                  f"  amplitude lost per period {100 * decays[0]['damping_per_period']:.2f} / "
+                  f"{100 * decays[1]['damping_per_period']:.2f} %; the fluid's energy fell by "
+                  f"{100 * lost:.2f} % of the mode's per period: artificial viscosity took "
+                  f"{probes['viscous_dissipation'][-1]:.4g} J/m, density diffusion "
+                  f"{probes['diffusive_dissipation'][-1]:.4g} J/m, the wall condition did "
+                  f"{probes['wall_work'][-1]:+.4g} J/m (mode energy {mode:.4g} J/m)"]
     elif name.startswith(("linear", "second")):
         errors = scene.linear_elevation_errors(probes.times, probes.values)
         amplitudes = scene.linear_amplitudes()

@@ -13,37 +13,40 @@ def moving_average(t: np.ndarray, values: np.ndarray, window: float) -> np.ndarr
     return (cumulative[hi] - cumulative[lo]) / (hi - lo)
 
 
-def crossings(t: np.ndarray, values: np.ndarray, level: float = 0.0,
-              rising: bool = True) -> np.ndarray:
-    """Times at which ``values`` crosses ``level`` upwards (or downwards), by linear
-    interpolation between samples."""
-    above = values - level
-    if rising:
-        k = np.flatnonzero((above[:-1] < 0) & (above[1:] >= 0))
-    else:
-        k = np.flatnonzero((above[:-1] > 0) & (above[1:] <= 0))
-    fraction = above[k] / (above[k] - above[k + 1])
-    return t[k] + fraction * (t[k + 1] - t[k])
+def fit_damped_oscillation(t: np.ndarray, values: np.ndarray, omega_guess: float,
+                           rounds: int = 4, points: int = 21) -> dict:
+    """Least-squares fit of c + d t + exp(-lam t) (a cos(omega t) + b sin(omega t)): the
+    frequency and decay rate of an oscillation about a level that may drift (a settling
+    mean level biases crossing-based periods). For each (omega, lam) on a grid the rest
+    is linear; the grid is refined ``rounds`` times around the best point, from omega in
+    [0.8, 1.2] omega_guess and lam in [0, 0.2] omega_guess. Returns omega, lam, the
+    amplitude sqrt(a^2 + b^2) and the RMS of the residual."""
+    t = np.asarray(t, dtype=float) - t[0]
+    values = np.asarray(values, dtype=float)
 
+    def solve(omega, lam):
+        envelope = np.exp(-lam * t)
+        basis = np.column_stack([np.ones_like(t), t, envelope * np.cos(omega * t),
+                                 envelope * np.sin(omega * t)])
+        coefficients, *_ = np.linalg.lstsq(basis, values, rcond=None)
+        residual = values - basis @ coefficients
+        return float(np.sum(residual**2)), coefficients
 
-def extrema_between_crossings(t: np.ndarray, values: np.ndarray, level: float = 0.0):
-    """(times, values) of the largest |values - level| between successive crossings of
-    the level, each refined by a parabola through its sample and the two beside it:
-    the half-period peaks and troughs of an oscillation."""
-    above = values - level
-    sign_change = np.flatnonzero(np.sign(above[:-1]) != np.sign(above[1:])) + 1
-    times, peaks = [], []
-    for lo, hi in zip(sign_change[:-1], sign_change[1:]):
-        k = lo + int(np.argmax(np.abs(above[lo:hi])))
-        if 0 < k < len(t) - 1:
-            y0, y1, y2 = above[k - 1:k + 2]
-            curvature = y0 - 2 * y1 + y2
-            shift = 0.5 * (y0 - y2) / curvature if curvature != 0 else 0.0
-            shift = float(np.clip(shift, -1.0, 1.0))
-            step = 0.5 * (t[k + 1] - t[k - 1])
-            times.append(t[k] + shift * step)
-            peaks.append(y1 - 0.25 * (y0 - y2) * shift)
-        else:
-            times.append(t[k])
-            peaks.append(above[k])
-    return np.array(times), np.array(peaks) + level
+    omega_span = (0.8 * omega_guess, 1.2 * omega_guess)
+    lam_span = (0.0, 0.2 * omega_guess)
+    best = None
+    for _ in range(rounds):
+        for omega in np.linspace(*omega_span, points):
+            for lam in np.linspace(*lam_span, points):
+                cost, coefficients = solve(omega, lam)
+                if best is None or cost < best[0]:
+                    best = (cost, omega, lam, coefficients)
+        _, omega, lam, _ = best
+        d_omega = (omega_span[1] - omega_span[0]) / (points - 1)
+        d_lam = (lam_span[1] - lam_span[0]) / (points - 1)
+        omega_span = (omega - d_omega, omega + d_omega)
+        lam_span = (max(0.0, lam - d_lam), lam + d_lam)
+    cost, omega, lam, coefficients = best
+    return {"omega": float(omega), "lam": float(lam),
+            "amplitude": float(np.hypot(coefficients[2], coefficients[3])),
+            "rms_residual": float(np.sqrt(cost / len(t)))}

@@ -17,6 +17,7 @@ from pysph_f.probes import Probe
 from pysph_f.scenes import SloshingTank
 from pysph_f.post.sph import KernelSpec, kernel_pairs
 from pysph_f.scenes.building import still_water, walls
+from pysph_f.signals import fit_damped_oscillation
 
 
 def core_motion(motion, times):
@@ -341,3 +342,16 @@ def test_roll_case_runs_and_its_probes_follow_the_tank():
     assert x.min() > 0 and x.max() < tank.breadth and 0 < y.min() and y.max() < tank.tank_height
     for wall in ("eta_left", "eta_right"):
         assert np.all((s[wall] > 0) & (s[wall] <= tank.tank_height))
+
+
+def test_damped_oscillation_fit_recovers_frequency_and_decay(rng):
+    """The free-decay fit (pysph_f.signals) on a decaying cosine about a drifting level,
+    with noise: frequency to 1e-4, decay rate to 2 %."""
+    t = np.linspace(0.0, 8.0, 1601)
+    omega, lam = 4.9, 0.03
+    signal = 0.002 - 0.0001 * t + 0.01 * np.exp(-lam * t) * np.cos(omega * t + 0.3) \
+        + 1e-5 * rng.standard_normal(t.size)
+    fit = fit_damped_oscillation(t, signal, 5.0)
+    assert fit["omega"] == pytest.approx(omega, rel=1e-4)
+    assert fit["lam"] == pytest.approx(lam, rel=2e-2)
+    assert fit["amplitude"] == pytest.approx(0.01, rel=1e-2)

@@ -34,11 +34,11 @@ def run_case(name: str, overrides: list[str]):
 
 
 def test_natural_period_of_the_first_mode():
-    """Free first mode (tilt 0.01 L, h = 0.35 L, L/dx = 100, 6 periods): the period from
-    the upward crossings of the wall elevation within 1 % of T1 (linear theory; the
-    amplitude correction at 0.01 L is far smaller). Measured: -0.63 % without the
-    settling, L/dx = 100. The amplitude lost per period stays under 3 % (1.8 %
-    measured; the project's default scheme, alpha = 0.01 at h/dx = 1.5, loses 6.6 %)."""
+    """Free first mode (tilt 0.01 L, h = 0.35 L, L/dx = 100, 6 periods): the period of the
+    wall elevation (fit of a decaying cosine) within 1 % of T1 (linear theory; the
+    amplitude correction at 0.01 L is far smaller); measured -0.52 %. The amplitude lost
+    per period stays under 3 % (1.4 % measured; the project's default scheme, alpha =
+    0.01 at h/dx = 1.5, loses 6.6 %)."""
     scene, solver, probes = run_case("sloshing", ["scene.resolution=100",
                                                   'scene.forcing="none"',
                                                   "scene.initial_tilt=0.01",

@@ -162,8 +162,6 @@ contains
     !> Doubly periodic box of perturbed, randomly moving fluid, all terms on: total
     !> mass and linear momentum stay constant to round-off.
     subroutine collect_periodic_conservation()
-        integer, parameter :: side = 30, n = side * side
-        real(wp), parameter :: dx = 1.0_wp / side
         type(particle_state_t) :: state
         type(cell_list_t) :: cells
         type(scheme_t) :: scheme
@@ -171,39 +169,10 @@ contains
         type(probe_set_t) :: probes
         type(run_clock_t) :: clock
         type(run_report_t) :: report
-        real(wp) :: jitter(n, 4), mass0, momentum0(2), momentum(2), drift
-        integer :: i, j, k, status
+        real(wp) :: mass0, momentum0(2), momentum(2), drift
 
         print '(a)', 'integrator: conservation in a periodic box (AV + Antuono diffusion)'
-        call random_seed_fixed()
-        call random_number(jitter)
-        call allocate_state(state, n)
-        do j = 1, side
-            do i = 1, side
-                k = i + side * (j - 1)
-                state%x(k) = (i - 0.5_wp + 0.2_wp * (jitter(k, 1) - 0.5_wp)) * dx
-                state%y(k) = (j - 0.5_wp + 0.2_wp * (jitter(k, 2) - 0.5_wp)) * dx
-            end do
-        end do
-        state%u = jitter(:, 3) - 0.5_wp
-        state%v = jitter(:, 4) - 0.5_wp
-        state%rho = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
-        state%m = 1000.0_wp * dx * dx
-        state%x_ref = 0.0_wp
-        state%y_ref = 0.0_wp
-        state%normal_ref_x = 0.0_wp
-        state%normal_ref_y = 0.0_wp
-        state%normal_x = 0.0_wp
-        state%normal_y = 0.0_wp
-        state%kind = KIND_FLUID
-        state%id = [(k, k = 0, n - 1)]
-        scheme%h = 1.5_wp * dx
-        scheme%c0 = 10.0_wp
-        scheme%gravity = 0.0_wp
-        scheme%alpha = 0.05_wp
-        scheme%diffusion = DIFFUSION_ANTUONO
-        call allocate_cell_list(cells, n, 2.0_wp * scheme%h, &
-                                [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
+        call periodic_box(state, cells, scheme, 1.0_wp)
         mass0 = sum(state%m)
         momentum0 = [sum(state%m * state%u), sum(state%m * state%v)]
         call advance_to(state, cells, scheme, motion, probes, clock, 0.05_wp, report)
@@ -220,8 +189,6 @@ contains
     !> the artificial viscosity and the density diffusion take out, each summed from
     !> its own term in the pair loop; the balance must close to the time-stepping error.
     subroutine collect_energy_budget()
-        integer, parameter :: side = 30, n = side * side
-        real(wp), parameter :: dx = 1.0_wp / side
         type(particle_state_t) :: state
         type(cell_list_t) :: cells
         type(scheme_t) :: scheme
@@ -229,39 +196,10 @@ contains
         type(probe_set_t) :: probes
         type(run_clock_t) :: clock
         type(run_report_t) :: report
-        real(wp) :: jitter(n, 4), energy(2), change, dissipated, residual
-        integer :: i, j, k, status
+        real(wp) :: energy(2), change, dissipated, residual
 
         print '(a)', 'integrator: energy budget in a periodic box (AV + Antuono diffusion)'
-        call random_seed_fixed()
-        call random_number(jitter)
-        call allocate_state(state, n)
-        do j = 1, side
-            do i = 1, side
-                k = i + side * (j - 1)
-                state%x(k) = (i - 0.5_wp + 0.2_wp * (jitter(k, 1) - 0.5_wp)) * dx
-                state%y(k) = (j - 0.5_wp + 0.2_wp * (jitter(k, 2) - 0.5_wp)) * dx
-            end do
-        end do
-        state%u = 0.5_wp * (jitter(:, 3) - 0.5_wp)
-        state%v = 0.5_wp * (jitter(:, 4) - 0.5_wp)
-        state%rho = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
-        state%m = 1000.0_wp * dx * dx
-        state%x_ref = 0.0_wp
-        state%y_ref = 0.0_wp
-        state%normal_ref_x = 0.0_wp
-        state%normal_ref_y = 0.0_wp
-        state%normal_x = 0.0_wp
-        state%normal_y = 0.0_wp
-        state%kind = KIND_FLUID
-        state%id = [(k, k = 0, n - 1)]
-        scheme%h = 1.5_wp * dx
-        scheme%c0 = 10.0_wp
-        scheme%gravity = 0.0_wp
-        scheme%alpha = 0.05_wp
-        scheme%diffusion = DIFFUSION_ANTUONO
-        call allocate_cell_list(cells, n, 2.0_wp * scheme%h, &
-                                [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
+        call periodic_box(state, cells, scheme, 0.5_wp)
         probes%n = 4
         probes%kind = [PROBE_KINETIC_ENERGY, PROBE_ELASTIC_ENERGY, PROBE_VISCOUS_DISSIPATION, &
                        PROBE_DIFFUSIVE_DISSIPATION]
@@ -284,6 +222,50 @@ contains
                    'energy change = - (viscous + diffusive dissipation)', residual)
         call check(clock%budget(4) == 0.0_wp, 'no wall, no wall work', clock%budget(4))
     end subroutine collect_energy_budget
+
+    !> 30 x 30 fluid particles in the doubly periodic unit box, jittered by 0.1 dx, with
+    !> random velocities of up to speed / 2 and density within 0.5 % of rho0; the scheme
+    !> with artificial viscosity and Antuono diffusion, no gravity.
+    subroutine periodic_box(state, cells, scheme, speed)
+        type(particle_state_t), intent(inout) :: state
+        type(cell_list_t), intent(inout) :: cells
+        type(scheme_t), intent(inout) :: scheme
+        real(wp), intent(in) :: speed
+        integer, parameter :: side = 30, n = side * side
+        real(wp), parameter :: dx = 1.0_wp / side
+        real(wp) :: jitter(n, 4)
+        integer :: i, j, k, status
+
+        call random_seed_fixed()
+        call random_number(jitter)
+        call allocate_state(state, n)
+        do j = 1, side
+            do i = 1, side
+                k = i + side * (j - 1)
+                state%x(k) = (i - 0.5_wp + 0.2_wp * (jitter(k, 1) - 0.5_wp)) * dx
+                state%y(k) = (j - 0.5_wp + 0.2_wp * (jitter(k, 2) - 0.5_wp)) * dx
+            end do
+        end do
+        state%u = speed * (jitter(:, 3) - 0.5_wp)
+        state%v = speed * (jitter(:, 4) - 0.5_wp)
+        state%rho = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
+        state%m = 1000.0_wp * dx * dx
+        state%x_ref = 0.0_wp
+        state%y_ref = 0.0_wp
+        state%normal_ref_x = 0.0_wp
+        state%normal_ref_y = 0.0_wp
+        state%normal_x = 0.0_wp
+        state%normal_y = 0.0_wp
+        state%kind = KIND_FLUID
+        state%id = [(k, k = 0, n - 1)]
+        scheme%h = 1.5_wp * dx
+        scheme%c0 = 10.0_wp
+        scheme%gravity = 0.0_wp
+        scheme%alpha = 0.05_wp
+        scheme%diffusion = DIFFUSION_ANTUONO
+        call allocate_cell_list(cells, n, 2.0_wp * scheme%h, &
+                                [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
+    end subroutine periodic_box
 
     subroutine random_seed_fixed()
         integer :: n_seed

@@ -37,7 +37,7 @@ from ..motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion
 from ..particles import BODY, FLUID, ParticleSet
 from ..probes import Probe
 from ..scheme import Scheme
-from ..signals import crossings, extrema_between_crossings, moving_average
+from ..signals import fit_damped_oscillation, moving_average
 from ..solver import Domain, Solver
 from .base import Scene
 from .building import walls
@@ -485,26 +485,19 @@ class SloshingTank(Scene):
                              / np.mean(moving_average(times, linear, window) ** 2)))
 
     def free_decay(self, times: np.ndarray, elevation: np.ndarray) -> dict:
-        """Period and damping of a free oscillation (initial_tilt) from an elevation probe:
-        the mean spacing of its upward crossings of the still level, against T1 of linear
-        theory, and the mean decrement of its half-period extremes, as the share of the
-        amplitude lost per period."""
+        """Period and damping of a free oscillation (initial_tilt) from an elevation probe,
+        by a least-squares fit of a decaying cosine about a level that may drift (the
+        settled water's level moves by a fraction of a millimetre, which biases periods
+        read from crossings of the still level): the period against T1 of linear theory,
+        and the share of the amplitude lost per period."""
         eta = np.asarray(elevation) - self.depth
-        rising = crossings(times, eta)
-        period = float(np.mean(np.diff(rising))) if len(rising) > 1 else math.nan
-        _, extremes = extrema_between_crossings(times, eta)
-        amplitude = np.abs(extremes)
-        if len(amplitude) > 2:
-            # two half periods per period; the first extreme (from rest) is skipped
-            decrement = -2.0 * np.polyfit(np.arange(len(amplitude) - 1),
-                                          np.log(amplitude[1:]), 1)[0]
-        else:
-            decrement = math.nan
+        fit = fit_damped_oscillation(times, eta, 2.0 * math.pi / self.natural_period)
+        period = 2.0 * math.pi / fit["omega"]
         return {"period": period, "natural_period": self.natural_period,
                 "period_error": period / self.natural_period - 1.0,
-                "periods_measured": len(rising) - 1,
-                "damping_per_period": float(1.0 - math.exp(-decrement)),
-                "amplitudes": amplitude.tolist()}
+                "periods_measured": float((times[-1] - times[0]) / period),
+                "damping_per_period": float(1.0 - math.exp(-fit["lam"] * period)),
+                "amplitude": fit["amplitude"], "fit_rms": fit["rms_residual"]}
 
     # --- reporting ---------------------------------------------------------------
 
