@@ -112,6 +112,12 @@ def residual_share(probes, t_max: float | None = None) -> float:
     return float(np.max(np.abs(residual)) / np.max(np.abs(values["work"])))
 
 
+def first_periods_error(scene, probes, periods: float) -> float:
+    keep = probes.times <= periods * scene.forcing_period + 1e-9
+    values = {name: probes[name][keep] for name in ("eta_left", "eta_right")}
+    return scene.linear_elevation_errors(probes.times[keep], values)["eta_left"]
+
+
 def describe(folder: Path, name: str) -> list[str]:
     directory = folder / name
     if not (directory / "summary.json").exists():
@@ -146,9 +152,15 @@ def describe(folder: Path, name: str) -> list[str]:
         errors = scene.linear_elevation_errors(probes.times, probes.values)
         amplitudes = scene.linear_amplitudes()
         force = scene.linear_force_error(probes.times, probes["force_x"])
+        odd = scene.linear_antisymmetric_error(probes.times, probes.values)
+        even = 0.5 * (probes["eta_left"] + probes["eta_right"]) - scene.depth
         lines += [f"  steady linear amplitude {amplitudes['eta_left'] * 1e3:.3f} mm at the "
                   f"probes; RMS difference / amplitude: left {errors['eta_left']:.4f}, right "
-                  f"{errors['eta_right']:.4f}",
+                  f"{errors['eta_right']:.4f}; their antisymmetric part {odd:.4f} (the "
+                  f"symmetric part, second order, reaches "
+                  f"{np.max(np.abs(even)) / amplitudes['eta_left']:.3f} of the amplitude)",
+                  f"  first 4 periods: RMS difference / amplitude left "
+                  f"{first_periods_error(scene, probes, 4):.4f}",
                   f"  horizontal force: RMS difference / RMS of linear theory {force:.4f}",
                   f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
     elif name.startswith("violent"):

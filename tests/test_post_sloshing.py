@@ -3,7 +3,7 @@
 The event functions are checked on synthetic signals with known answers: two
 sinusoids in antiphase (events every period at each wall, taking turns, at the crests
 that clear the threshold), a plateau (one event), noise below the threshold (none).
-The figures are made from one tiny run of the source paper's violent case (L/dx = 20,
+The figures are made from one tiny run of the source paper's violent case (L/dx = 24,
 5.5 periods, about 5 s on one thread), long enough for the vorticity panels' t0 to be
 chosen after the first three periods.
 """
@@ -116,7 +116,8 @@ def test_panel_times_pick_the_strongest_right_wall_peak_after_three_periods():
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory):
     directory = tmp_path_factory.mktemp("sloshing")
-    case = load_case("sloshing", ["scene.resolution=20", "scene.t_end_periods=5.5"])
+    case = load_case("sloshing", ["scene.resolution=24", "scene.t_end_periods=5.5",
+                                  "scene.settle_periods=0.5"])
     before = threads()
     set_threads(1)    # tiny: more threads only wait on each other
     try:

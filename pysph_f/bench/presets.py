@@ -65,7 +65,7 @@ class Preset:
 
 PRESETS = {
     # about a minute on 2 cores
-    "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40), "sloshing": (20,)},
+    "quick": Preset("quick", {"hydrostatic": (10, 20), "front": (20, 40), "sloshing": (24,)},
                     ("default", "cubic_spline", "h1.2", "no_diffusion", "reinit_shepard",
                      "cfl0.4", "h2.0_alpha0")),
     # about 40 minutes on 2 cores (one process per run, one thread each)

@@ -473,6 +473,16 @@ class SloshingTank(Scene):
                             / amplitudes[name])
                 for name in linear if name in probes}
 
+    def linear_antisymmetric_error(self, times: np.ndarray,
+                                   probes: dict[str, np.ndarray]) -> float:
+        """The same for the antisymmetric part of the two wall probes, (eta_left -
+        eta_right) / 2, against linear theory at the left one. A horizontal motion drives
+        the odd modes, antisymmetric about the centre; the first non-linear response, the
+        even modes at second order, is symmetric and drops out of this part."""
+        linear = self.linear_elevations(times)["eta_left"]
+        odd = 0.5 * (probes["eta_left"] - probes["eta_right"])
+        return float(np.sqrt(np.mean((odd - linear) ** 2)) / self.linear_amplitudes()["eta_left"])
+
     def linear_force_error(self, times: np.ndarray, force_x: np.ndarray,
                            window: float | None = None) -> float:
         """RMS of (force - linear force) over the RMS of the linear force, both smoothed
