@@ -23,8 +23,9 @@ its figures come from `pysph-f plot`; a finished run is not run again. The runs:
   a wall, the energy residual over the first 10 periods, run-up events at both walls.
 - roll_90: the sloshing-roll case (SPHERIC Test 10 geometry, 4 degrees at T1).
 
-The runs use the built-in cases' scheme (pure delta-SPH, h/dx = 2) and let the still
-water settle for 2 T1 first. Run costs (2 cores): natural 200 ~40 min, linear 200 ~80
+The runs use the built-in cases' schemes (delta-SPH at h/dx = 2: without artificial
+viscosity in the linear and free runs, alpha = 0.01 in the violent and rolling ones)
+and let the still water settle for 2 T1 first. Run costs (2 cores): natural 200 ~40 min, linear 200 ~80
 min, violent 200 ~60 min; the whole set about 4 hours. Timings in the report are from
 these runs, on a machine that was doing other work too: benchmarks/sloshing_cost.py
 measures the cost alone.
@@ -42,18 +43,23 @@ from pysph_f import set_threads
 from pysph_f.cases import load_case
 from pysph_f.io.run_directory import RunDirectory
 from pysph_f.particles import FLUID
+from pysph_f.post.neighbours import pairs_within
 from pysph_f.post.run_view import RunView
+from pysph_f.post.sloshing import alternation, runup_events, wall_events
 from pysph_f.progress import ProgressDisplay
 from pysph_f.run import start_run
 from pysph_f.scenes.sloshing import energy_residual
+from pysph_f.signals import moving_average
 
 SECOND = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
           "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"]
 
 #: name -> (built-in case, overrides)
 RUNS = {
+    # with the linear case's scheme (pure delta-SPH, alpha = 0)
     **{f"natural_{n}": ("sloshing", [f"scene.resolution={n}", "scene.forcing=\"none\"",
-                                     "scene.initial_tilt=0.01", "scene.t_end_periods=6"])
+                                     "scene.initial_tilt=0.01", "scene.t_end_periods=6",
+                                     "scheme.alpha=0.0"])
        for n in (50, 100, 200)},
     **{f"linear_{n}": ("sloshing-linear", [f"scene.resolution={n}"]) for n in (50, 100, 200)},
     **{f"second_{n}": ("sloshing-linear", [f"scene.resolution={n}", *SECOND])
@@ -90,19 +96,66 @@ def cost_line(run: RunView) -> str:
             f"tank motion + probes {100 * share:.1f} % of the step loop")
 
 
-def leaked(run: RunView) -> int:
-    """Fluid particles outside the tank (tank frame) in any snapshot."""
-    scene, law, count = run.scene, run.scene.motion_law(), 0
+def merged(snapshot, dx: float) -> int:
+    """Fluid particles within dx / 10 of another: pairs the tensile instability merged."""
+    fluid = snapshot["kind"] == FLUID
+    x, y = snapshot["x"][fluid], snapshot["y"][fluid]
+    pairs = pairs_within(x, y, x, y, 0.1 * dx)
+    return int(np.unique(pairs.i[pairs.i != pairs.j]).size)
+
+
+def penetration(run: RunView) -> dict:
+    """Fluid particles past the tank's wall surfaces over the run's snapshots: the most
+    in one snapshot, the deepest (spacings), how many snapshots had any, and the most
+    beyond the wall's particle layers (out of the tank); and the most merged particles."""
+    worst = {"inside_wall": 0, "deepest_dx": 0.0, "escaped": 0, "snapshots": 0,
+             "of": len(run.times), "merged": 0}
     for index in range(len(run.times)):
         snapshot = run.directory.snapshot(index)
-        fluid = snapshot["kind"] == FLUID
-        x, y = law.to_body(law.position(snapshot.time), snapshot["x"][fluid],
-                           snapshot["y"][fluid])
-        outside = (x < 0) | (x > scene.breadth) | (y < 0)
-        if scene.lid:
-            outside |= y > scene.tank_height
-        count = max(count, int(np.count_nonzero(outside)))
-    return count
+        found = run.scene.wall_penetration(snapshot["x"], snapshot["y"], snapshot["kind"],
+                                           snapshot.time)
+        found["merged"] = merged(snapshot, run.scene.dx)
+        worst["snapshots"] += found["inside_wall"] > 0
+        for key in ("inside_wall", "deepest_dx", "escaped", "merged"):
+            worst[key] = max(worst[key], found[key])
+    return worst
+
+
+def penetration_line(run: RunView) -> str:
+    found = penetration(run)
+    return (f"  fluid particles out of the tank (beyond the wall layers): {found['escaped']}; "
+            f"past a wall surface: up to {found['inside_wall']} at once, in "
+            f"{found['snapshots']} of {found['of']} snapshots, the deepest "
+            f"{found['deepest_dx']:.2f} dx; merged (within dx/10 of another): up to "
+            f"{found['merged']}")
+
+
+def events_lines(run: RunView) -> list[str]:
+    scene = run.scene
+    period = scene.forcing_period
+    left, right, threshold = wall_events(run)
+    # the linear response from rest beats at the difference of forcing and natural
+    # frequency: period T T1 / |T1 - T|
+    beat = scene.natural_period / abs(scene.natural_period - period)
+    lines = [f"  breaking events (maxima of the elevation {scene.wall_probe_distance:.3g} m "
+             f"from each wall above h + (H - h)/2 = {threshold:.3f} m, at least T/2 apart), "
+             f"in periods: {alternation(left, right, period).describe()}; "
+             f"linear theory's beat period {beat:.1f} T"]
+    energy = sum(run.probes[term] for term in ("kinetic_energy", "potential_energy",
+                                               "elastic_energy"))
+    peaks = runup_events(run.probes.times, moving_average(run.probes.times, energy, period),
+                         -np.inf, 3.0 * period).times / period
+    # the running mean is one-sided within T/2 of the ends
+    peaks = peaks[(peaks > 1.0) & (peaks < run.probes.times[-1] / period - 1.0)]
+    if len(peaks) > 1:
+        lines.append(f"  the fluid's energy (running mean over T) peaks at t/T = "
+                     f"{', '.join(f'{t:.1f}' for t in peaks)}: every "
+                     f"{np.mean(np.diff(peaks)):.2f} T (maxima at least 3 T apart)")
+    for wall, events in (("left", left), ("right", right)):
+        pairs = ", ".join(f"{t / period:.2f}:{z:.2f}" for t, z in
+                          zip(events.times, events.heights))
+        lines.append(f"    {wall} (t/T:height m) {pairs}")
+    return lines
 
 
 def residual_share(probes, t_max: float | None = None) -> float:
@@ -165,13 +218,12 @@ def describe(folder: Path, name: str) -> list[str]:
                   f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
     elif name.startswith("violent"):
         ten = 10 * scene.forcing_period + 1e-9
-        lines += [f"  fluid particles outside the tank: {leaked(run)}",
+        lines += [penetration_line(run), *events_lines(run),
                   f"  energy residual max|R| / max|W|: {residual_share(probes, ten):.4f} over "
                   f"the first 10 periods, {residual_share(probes):.4f} over the run"]
     elif name.startswith("roll"):
         theta = np.degrees(probes["body_theta"])
-        lines += [f"  roll {theta.min():.3f} .. {theta.max():.3f} degrees; fluid particles "
-                  f"outside the tank: {leaked(run)}",
+        lines += [f"  roll {theta.min():.3f} .. {theta.max():.3f} degrees", penetration_line(run),
                   f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
     return lines
 

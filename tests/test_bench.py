@@ -53,6 +53,17 @@ def test_hydrostatic_measure_against_the_exact_pressure():
     assert 0 < fine["error"] < coarse["error"] < 0.02
 
 
+def test_sloshing_measure_against_linear_theory():
+    """Small sway at T = 1.3 T1, 4 periods, default scheme: the RMS wall-elevation error
+    against the linear modal solution, over the linear amplitude, is below 0.2 at
+    L/dx = 50 (0.155 measured) and below 0.7 of its L/dx = 25 value (0.274 measured)."""
+    coarse = run_measure("sloshing", 25, Scheme())
+    fine = run_measure("sloshing", 50, Scheme())
+    assert fine["steps"] > coarse["steps"] > 0
+    assert 0 < fine["error"] < 0.2
+    assert fine["error"] < 0.7 * coarse["error"]
+
+
 def test_worker_reports_one_json_line(capsys):
     worker_main([json.dumps({"measure": "hydrostatic", "resolution": 10,
                              "scheme": {"kernel": "cubic_spline"}, "threads": 1})])

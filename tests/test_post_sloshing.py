@@ -155,13 +155,13 @@ def test_tiny_run_panels_start_at_a_right_wall_peak(tiny_run):
     run = RunView(tiny_run)
     period = run.scene.forcing_period
     table = run.probes
-    choice = panel_times(run.times, table.times, table["runup_right"], period)
+    choice = panel_times(run.times, table.times, table["eta_right"], period)
     assert not choice.fallback
     t0 = choice.t0 / period
     assert SETTLING_PERIODS <= t0 <= run.times[-1] / period - PANEL_OFFSETS[-1] + 1e-6
     assert abs(choice.peak_time - choice.t0) <= period / 16 + 1e-9
     window = (table.times >= SETTLING_PERIODS * period) \
         & (table.times <= run.times[-1] - PANEL_OFFSETS[-1] * period)
-    assert choice.peak_height == pytest.approx(table["runup_right"][window].max(), rel=1e-12)
+    assert choice.peak_height == pytest.approx(table["eta_right"][window].max(), rel=1e-12)
     np.testing.assert_allclose(np.diff(run.times[list(choice.indices)]) / period, 0.5,
                                atol=1e-6)

@@ -355,3 +355,26 @@ def test_damped_oscillation_fit_recovers_frequency_and_decay(rng):
     assert fit["omega"] == pytest.approx(omega, rel=1e-4)
     assert fit["lam"] == pytest.approx(lam, rel=2e-2)
     assert fit["amplitude"] == pytest.approx(0.01, rel=1e-2)
+
+
+def test_wall_penetration_counts_particles_past_the_walls():
+    """A fluid particle half a spacing past the left wall's surface is inside the wall; one
+    beyond the wall's particle layers is out of the tank; in a swayed tank the check is
+    made in the tank's frame."""
+    tank = SloshingTank(resolution=40, sway_amplitude=0.2)
+    particles = tank.particles()
+    fluid = np.flatnonzero(particles.kind == FLUID)
+    x, y = particles.x.copy(), particles.y.copy()
+    assert tank.wall_penetration(x, y, particles.kind, 0.0) == \
+        {"inside_wall": 0, "deepest_dx": 0.0, "escaped": 0}
+    x[fluid[0]] = -0.5 * tank.dx
+    x[fluid[1]] = -(tank.scheme.wall_layers() + 0.5) * tank.dx
+    found = tank.wall_penetration(x, y, particles.kind, 0.0)
+    assert found["inside_wall"] == 2 and found["escaped"] == 1
+    assert found["deepest_dx"] == pytest.approx(tank.scheme.wall_layers() + 0.5)
+    # the same particles, carried by the tank's displacement at a later time
+    t = tank.ramp_periods * tank.forcing_period + 0.25 * tank.forcing_period
+    shift = tank.motion_law().position(t)[0]
+    assert abs(shift) > 0.1
+    moved = tank.wall_penetration(x + shift, y, particles.kind, t)
+    assert moved["inside_wall"] == 2 and moved["escaped"] == 1

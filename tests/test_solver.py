@@ -55,6 +55,20 @@ def test_non_finite_state_raises():
         solver.advance_to(0.1)
 
 
+def test_merged_particles_keep_the_state_finite():
+    """Two fluid particles at one position (as the tensile instability leaves them in
+    violent sloshing): the artificial viscosity's (u_ij . x_ij) / r^2 is 0 / 0 for the
+    pair; it must add nothing rather than a NaN."""
+    particles = small_block()
+    particles.x[1], particles.y[1] = particles.x[0], particles.y[0]
+    particles.u[1], particles.v[1] = particles.u[0], particles.v[0]
+    solver = Solver(particles, Scheme(alpha=0.05), dx=0.01, c0=20.0,
+                    domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0))
+    solver.advance_to(0.005)
+    assert solver.stats.steps > 5
+    assert np.all(np.isfinite(solver.particles.x)) and np.all(np.isfinite(solver.particles.u))
+
+
 def test_particles_outside_domain_rejected_before_running():
     with pytest.raises(CaseError, match="domain"):
         Solver(small_block(), Scheme(), dx=0.01, c0=20.0,

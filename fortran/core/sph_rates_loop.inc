@@ -169,9 +169,10 @@
 #endif
 #if WITH_AV
                         ! pi_ij = (u_j - u_i).(x_j - x_i) / r^2; boundary particles enter with
-                        ! their free-slip mirror velocity (see the boundary pass)
+                        ! their free-slip mirror velocity (see the boundary pass). Particles
+                        ! merged by the tensile instability (r = 0) give 0, not 0 / 0
                         pair_viscosity = -((u_viscous(j) - u_i_viscous) * dx &
-                                           + (v_viscous(j) - v_i_viscous) * dy) / r2
+                                           + (v_viscous(j) - v_i_viscous) * dy) / max(r2, tiny(r2))
                         sum_avx = sum_avx + pair_viscosity * gx
                         sum_avy = sum_avy + pair_viscosity * gy
 #endif

@@ -3,11 +3,11 @@
 Each variant changes one option of the default scheme (Wendland C2, h/dx = 1.5,
 Antuono diffusion with delta = 0.1, alpha = 0.01, no re-initialisation, CFL 0.25),
 so the plots show what each choice buys; one more combines the two cheapest choices
-that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4), and one
-the sloshing cases use (h/dx = 2 without artificial viscosity: pure delta-SPH). The
-quintic spline runs at h/dx = 1.2: its support is 3h, so that h keeps about as many
-neighbours (support 3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather than
-2.25 times as many.
+that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4), and one is
+the linear sloshing case's (h/dx = 2 without artificial viscosity: pure delta-SPH;
+`h2.0`, with it, is the violent sloshing cases'). The quintic spline runs at
+h/dx = 1.2: its support is 3h, so that h keeps about as many neighbours (support
+3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather than 2.25 times as many.
 """
 
 from __future__ import annotations

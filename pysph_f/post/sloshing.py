@@ -2,13 +2,13 @@
 
     elevations.png        eta - h at both walls (probes at scene.wall_probe_distance
                           from each wall) and the run-up at both walls against t/T, the
-                          breaking events (run-up maxima above the breaking threshold)
+                          breaking events (maxima of eta above the breaking threshold)
                           marked and summarised (interval, alternation), the tank's
                           displacement below
     vorticity_panels.png  the source paper's Figure 0.3: the fluid in the tank frame at
                           t0, t0 + T/2, t0 + T, t0 + 3T/2, coloured by omega T, with
                           vorticity contours interpolated onto a grid (MLS); t0 is the
-                          snapshot at the strongest right-wall run-up after 3T
+                          snapshot at the highest right-wall eta maximum after 3T
     loads.png             force of the fluid on the tank: F_x, F_y + M g and the moment
                           about the roll axis, raw and low-passed, with the force of the
                           water frozen in the tank (-M a) and the still-water moment
@@ -43,6 +43,8 @@ from .interpolation import Grid, interpolate
 from .plots import WALL_COLOUR, ParticleFigure, particle_limits, symmetric_limit
 from .vorticity import vorticity
 
+#: the probes whose maxima are the breaking events at the left and right walls
+EVENT_PROBES = ("eta_left", "eta_right")
 #: breaking threshold: a jet rising this fraction of the way from the still level h to
 #: the lid H
 BREAKING_FRACTION = 0.5
@@ -177,7 +179,7 @@ def breaking_threshold(depth: float, tank_height: float,
 class PanelTimes:
     """Snapshot indices of the four vorticity panels (t0 + PANEL_OFFSETS periods).
 
-    ``peak_time`` is the right-wall run-up peak t0 was snapped to (None for the
+    ``peak_time`` is the right-wall peak t0 was snapped to (None for the
     fallback); ``note`` says how t0 was chosen."""
 
     indices: tuple[int, ...]
@@ -193,14 +195,14 @@ def _match(snapshot_times: np.ndarray, wanted: float, tolerance: float) -> int |
     return index if abs(snapshot_times[index] - wanted) <= tolerance else None
 
 
-def panel_times(snapshot_times, probe_times, runup_right, period: float,
+def panel_times(snapshot_times, probe_times, right_wall_height, period: float,
                 settling: float = SETTLING_PERIODS,
                 tolerance: float = TIME_TOLERANCE) -> PanelTimes:
     """Choose t0 for the vorticity panels at t0, t0 + T/2, t0 + T, t0 + 3T/2.
 
-    t0 is the time of the highest right-wall run-up maximum (maxima T/2 apart) after
-    ``settling`` periods whose t0 + 3T/2 is within the snapshots, snapped to the
-    nearest snapshot whose three followers at +T/2, +T, +3T/2 exist (times matched to
+    t0 is the time of the highest maximum of ``right_wall_height`` (the figure passes
+    the elevation near the right wall; maxima T/2 apart) after ``settling`` periods
+    whose t0 + 3T/2 is within the snapshots, snapped to the nearest snapshot whose three followers at +T/2, +T, +3T/2 exist (times matched to
     within ``tolerance`` periods). When there is no such peak (a run shorter than
     settling + 3/2 periods) the panels are the last four half-period-spaced snapshots."""
     snapshots = np.asarray(snapshot_times, dtype=float)
@@ -213,7 +215,7 @@ def panel_times(snapshot_times, probe_times, runup_right, period: float,
             starts[i] = tuple(matched)
     t_last = snapshots[-1]
     lo, hi = settling * period, t_last - offsets[-1]
-    events = runup_events(probe_times, runup_right, -np.inf, 0.5 * period)
+    events = runup_events(probe_times, right_wall_height, -np.inf, 0.5 * period)
     inside = (events.times >= lo - slack) & (events.times <= hi + slack)
     usable = [i for i in starts if lo - slack <= snapshots[i] <= hi + slack]
     if inside.any() and usable:
@@ -222,7 +224,7 @@ def panel_times(snapshot_times, probe_times, runup_right, period: float,
         start = min(usable, key=lambda i: abs(snapshots[i] - peak_time))
         return PanelTimes(starts[start], float(snapshots[start]), peak_time, peak_height,
                           False, f"t0 = {snapshots[start] / period:.3g} T: strongest "
-                                 f"right-wall run-up after {settling:g} T "
+                                 f"right-wall elevation after {settling:g} T "
                                  f"(peak at {peak_time / period:.3g} T)")
     if starts:
         start = max(starts)
@@ -270,12 +272,16 @@ def fluid_mass(run) -> float:
 
 
 def wall_events(run) -> tuple[RunupEvents, RunupEvents, float]:
-    """Breaking events at the left and right walls, and the threshold used."""
+    """Breaking events at the left and right walls, and the threshold used: maxima of the
+    free-surface elevation on the lines ``wall_probe_distance`` from the walls. The
+    run-up probe (the highest fluid within a band along the wall) is not used: a few
+    particles of a film left on the wall, or trapped in the lid's corner, read as a
+    run-up to the lid while the water has fallen back."""
     scene, table = run.scene, run.probes
     threshold = breaking_threshold(scene.depth, scene.tank_height)
     separation = 0.5 * scene.forcing_period
-    return (runup_events(table.times, table["runup_left"], threshold, separation),
-            runup_events(table.times, table["runup_right"], threshold, separation),
+    return (runup_events(table.times, table[EVENT_PROBES[0]], threshold, separation),
+            runup_events(table.times, table[EVENT_PROBES[1]], threshold, separation),
             threshold)
 
 
@@ -311,7 +317,7 @@ def elevations(run, folder: Path) -> Path | None:
         ax.plot(t, table[f"runup_{wall}"] - h, color=colour, lw=1.4,
                 label=f"run-up − h (highest fluid within {scene.runup_band:.3g} m)")
         ax.plot(events.times / T, events.heights - h, "v", color="k", ms=6, mfc="gold",
-                label=f"breaking events: {len(events)}")
+                label=fr"breaking events ($\eta$ maxima): {len(events)}")
         low = min(float(np.nanmin(table[f"runup_{wall}"] - h)),
                   float(np.nanmin(table[f"eta_{wall}"] - h)))
         high = max(float(np.nanmax(table[f"runup_{wall}"] - h)),
@@ -360,10 +366,10 @@ def elevations(run, folder: Path) -> Path | None:
 
 def vorticity_panels(run, folder: Path) -> Path | None:
     scene, table = run.scene, run.probes
-    if len(run.times) < 2 or not _has(table, "runup_right"):
+    if len(run.times) < 2 or not _has(table, EVENT_PROBES[1]):
         return None
     T, dx, kernel = scene.forcing_period, run.dx, run.kernel
-    choice = panel_times(run.times, table.times, table["runup_right"], T)
+    choice = panel_times(run.times, table.times, table[EVENT_PROBES[1]], T)
     motion = scene.motion_law()
     snapshots, omegas = [], []
     for index in choice.indices:

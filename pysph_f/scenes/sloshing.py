@@ -382,6 +382,24 @@ class SloshingTank(Scene):
         pad = 2.0 * self.dx
         return Domain(lo=tuple(float(v) for v in lo - pad), hi=tuple(float(v) for v in hi + pad))
 
+    def wall_penetration(self, x: np.ndarray, y: np.ndarray, kind: np.ndarray,
+                         t: float) -> dict:
+        """Fluid particles past the tank's wall surfaces at time t (positions in the world
+        frame, turned into the tank's): how many, how deep the deepest is in spacings, and
+        how many are beyond the wall's particle layers, out of the tank. The wall surface
+        is half a spacing inside the first layer of wall particles."""
+        law = self.motion_law()
+        fluid = kind == FLUID
+        xb, yb = law.to_body(law.position(t), x[fluid], y[fluid])
+        past = [-xb, xb - self.breadth, -yb]
+        if self.lid:
+            past.append(yb - self.tank_height)
+        depth = np.max(past, axis=0) if xb.size else np.zeros(0)
+        thickness = self.scheme.wall_layers() * self.dx
+        return {"inside_wall": int(np.count_nonzero(depth > 0.0)),
+                "deepest_dx": float(max(depth.max(initial=0.0), 0.0) / self.dx),
+                "escaped": int(np.count_nonzero(depth > thickness))}
+
     # --- probes ------------------------------------------------------------------
 
     def elevation_probe_positions(self) -> dict[str, float]:
