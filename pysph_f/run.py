@@ -181,7 +181,12 @@ def start_run(case: Case, out_dir, progress: ProgressDisplay | None = None) -> R
     """Run ``case`` from t = 0, writing into ``out_dir`` (created; old run files in it
     are replaced). The solver is built, and the geometry checked, before any file is
     written: a CaseError leaves the folder untouched."""
-    solver = case.scene.solver(case.run.probe_interval)
+    settling = None
+    if progress is not None and case.scene.preparation_time > 0:
+        settling = ProgressDisplay(f"{progress.label} (preparing t = 0)",
+                                   case.scene.preparation_time, case.scene.time_scale,
+                                   stream=progress.stream)
+    solver = case.scene.solver(case.run.probe_interval, progress=settling)
     directory = RunDirectory(out_dir)
     directory.path.mkdir(parents=True, exist_ok=True)
     directory.checkpoint.unlink(missing_ok=True)

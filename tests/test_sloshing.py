@@ -2,6 +2,7 @@
 the moving tank, loads, the energy budget and the start-up ramp. Fast checks; the
 validation against linear theory is in test_sloshing_validation.py (slow)."""
 
+import io
 import math
 
 import numpy as np
@@ -14,6 +15,8 @@ from pysph_f.cases import load_case
 from pysph_f.lattice import block, box_walls
 from pysph_f.particles import BODY as BODY_KIND
 from pysph_f.probes import Probe
+from pysph_f.progress import ProgressDisplay
+from pysph_f.run import start_run
 from pysph_f.scenes import SloshingTank
 from pysph_f.post.sph import KernelSpec, kernel_pairs
 from pysph_f.scenes.building import still_water, walls
@@ -378,3 +381,19 @@ def test_wall_penetration_counts_particles_past_the_walls():
     assert abs(shift) > 0.1
     moved = tank.wall_penetration(x + shift, y, particles.kind, t)
     assert moved["inside_wall"] == 2 and moved["escaped"] == 1
+
+
+def test_settling_is_shown_on_the_run_progress(tmp_path):
+    """The still water's settling runs before t = 0 (minutes at L/dx = 200): a run with a
+    progress display shows it, to 100 %, before the run's own progress."""
+    case = load_case("sloshing", ["scene.resolution=24", "scene.settle_periods=0.2",
+                                  "scene.t_end_periods=0.05"])
+    stream = io.StringIO()
+    start_run(case, tmp_path / "run", ProgressDisplay("tank", case.run.t_end,
+                                                      case.scene.time_scale, stream=stream,
+                                                      log_interval=0.0))
+    lines = stream.getvalue().splitlines()
+    settling = [line for line in lines if line.startswith("tank (preparing t = 0)")]
+    assert settling and "100.0 %" in settling[-1]
+    assert lines.index(settling[-1]) < len(lines) - 1
+    assert lines[-1].startswith("tank: ")

@@ -14,6 +14,7 @@ from typing import ClassVar
 from ..motion import Motion
 from ..particles import ParticleSet
 from ..probes import Probe
+from ..progress import ProgressDisplay
 from ..scheme import Scheme
 from ..solver import Domain, Solver
 
@@ -85,17 +86,24 @@ class Scene(ABC):
         """Prescribed motion of the body particles, if any."""
         return None
 
-    def initial_particles(self) -> ParticleSet:
+    @property
+    def preparation_time(self) -> float:
+        """Simulated time [s] that initial_particles() runs before t = 0 (0: none)."""
+        return 0.0
+
+    def initial_particles(self, progress: ProgressDisplay | None = None) -> ParticleSet:
         """The state a run starts from: particles(), unless a scene prepares it further
-        (the sloshing tank lets its still water settle first)."""
+        (the sloshing tank lets its still water settle first, shown on ``progress``)."""
         return self.particles()
 
     def solver(self, probe_interval: float | None = None,
-               particles: ParticleSet | None = None) -> Solver:
+               particles: ParticleSet | None = None,
+               progress: ProgressDisplay | None = None) -> Solver:
         """A solver from t = 0 on the scene's initial state, or on ``particles`` (a
-        restart's checkpoint: then no initial state is built)."""
+        restart's checkpoint: then no initial state is built). ``progress`` shows the
+        preparation of the initial state, where there is one."""
         interval = self.default_probe_interval if probe_interval is None else probe_interval
-        return Solver(self.initial_particles() if particles is None else particles,
+        return Solver(self.initial_particles(progress) if particles is None else particles,
                       self.scheme, self.dx, self.c0, self.domain(),
                       gravity=(0.0, -self.gravity), motion=self.motion(),
                       probes=self.probes(), probe_interval=interval)

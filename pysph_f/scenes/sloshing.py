@@ -36,6 +36,7 @@ from ..linear_sloshing import LinearSloshing, natural_period
 from ..motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion
 from ..particles import BODY, FLUID, ParticleSet
 from ..probes import Probe
+from ..progress import ProgressDisplay
 from ..scheme import Scheme
 from ..signals import fit_damped_oscillation, moving_average
 from ..solver import Domain, Solver
@@ -314,12 +315,16 @@ class SloshingTank(Scene):
                      self.scheme.rho0, kind=BODY)
         return ParticleSet.concatenate([self._fluid(), tank])
 
-    def initial_particles(self) -> ParticleSet:
-        """The state at t = 0: the still water settled (settle_periods), then tilted to
-        the first mode (initial_tilt)."""
+    @property
+    def preparation_time(self) -> float:
+        return self.settle_periods * self.natural_period
+
+    def initial_particles(self, progress: ProgressDisplay | None = None) -> ParticleSet:
+        """The state at t = 0: the still water settled (settle_periods, shown on
+        ``progress``), then tilted to the first mode (initial_tilt)."""
         particles = self.particles()
         if self.settle_periods > 0:
-            particles = self._settled(particles)
+            particles = self._settled(particles, progress)
         if self.initial_tilt != 0.0:
             particles = self._tilted(particles)
         return particles
@@ -330,17 +335,23 @@ class SloshingTank(Scene):
         return (f"the still water settles for {self.settle_periods:g} T1 "
                 f"({self.settle_periods * self.natural_period:.3g} s) before t = 0")
 
-    def _settled(self, particles: ParticleSet) -> ParticleSet:
+    def _settled(self, particles: ParticleSet,
+                 progress: ProgressDisplay | None = None) -> ParticleSet:
         """Dynamic relaxation in the tank at rest: advance T1/25 at a time, zeroing the
         fluid's velocities after each."""
         rest = Solver(particles, self.scheme, self.dx, self.c0, self.domain(),
                       gravity=(0.0, -self.gravity), motion=HarmonicMotion(pivot=self.roll_axis))
         interval = self.natural_period / SETTLE_STEPS_PER_PERIOD
-        for k in range(1, round(self.settle_periods * SETTLE_STEPS_PER_PERIOD) + 1):
+        resets = round(self.settle_periods * SETTLE_STEPS_PER_PERIOD)
+        if progress:
+            progress.start(rest.t, rest.step)
+        for k in range(1, resets + 1):
             rest.advance_to(k * interval)
             fluid = rest.particles.kind == FLUID
             rest.particles.u[fluid] = 0.0
             rest.particles.v[fluid] = 0.0
+            if progress:
+                progress.update(rest.t, rest.step, final=k == resets)
         return rest.particles
 
     def _tilted(self, particles: ParticleSet) -> ParticleSet:
