@@ -25,8 +25,8 @@ its figures come from `pysph-f plot`; a finished run is not run again. The runs:
 
 The runs use the built-in cases' schemes (delta-SPH at h/dx = 2: without artificial
 viscosity in the linear and free runs, alpha = 0.01 in the violent and rolling ones)
-and let the still water settle for 2 T1 first. Run costs (2 cores): natural 200 ~40 min, linear 200 ~80
-min, violent 200 ~60 min; the whole set about 4 hours. Timings in the report are from
+and let the still water settle for 2 T1 first. Run costs (2 cores): natural 200 ~40 min,
+linear 200 ~80 min, violent 200 ~60 min; the whole set about 4 hours. Timings in the report are from
 these runs, on a machine that was doing other work too: benchmarks/sloshing_cost.py
 measures the cost alone.
 """
@@ -48,7 +48,7 @@ from pysph_f.post.run_view import RunView
 from pysph_f.post.sloshing import alternation, runup_events, wall_events
 from pysph_f.progress import ProgressDisplay
 from pysph_f.run import start_run
-from pysph_f.scenes.sloshing import energy_residual
+from pysph_f.scenes.sloshing import energy_residual, fluid_energy
 from pysph_f.signals import moving_average
 
 SECOND = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
@@ -141,8 +141,7 @@ def events_lines(run: RunView) -> list[str]:
              f"from each wall above h + (H - h)/2 = {threshold:.3f} m, at least T/2 apart), "
              f"in periods: {alternation(left, right, period).describe()}; "
              f"linear theory's beat period {beat:.1f} T"]
-    energy = sum(run.probes[term] for term in ("kinetic_energy", "potential_energy",
-                                               "elastic_energy"))
+    energy = fluid_energy(run.probes)
     peaks = runup_events(run.probes.times, moving_average(run.probes.times, energy, period),
                          -np.inf, 3.0 * period).times / period
     # the running mean is one-sided within T/2 of the ends
@@ -185,8 +184,7 @@ def describe(folder: Path, name: str) -> list[str]:
         decays = [scene.free_decay(probes.times, probes[wall]) for wall in ("eta_left",
                                                                             "eta_right")]
         periods = decays[0]["periods_measured"]
-        energy = sum(probes[term] for term in ("kinetic_energy", "potential_energy",
-                                               "elastic_energy"))
+        energy = fluid_energy(probes)
         # the mode's energy at rest: rho g a^2 L / 4 for a cos(pi x / L)
         mode = scene.scheme.rho0 * scene.gravity * scene.initial_tilt**2 * scene.breadth / 4
         lost = (energy[0] - energy[-1]) / mode / periods

@@ -202,8 +202,9 @@ def panel_times(snapshot_times, probe_times, right_wall_height, period: float,
 
     t0 is the time of the highest maximum of ``right_wall_height`` (the figure passes
     the elevation near the right wall; maxima T/2 apart) after ``settling`` periods
-    whose t0 + 3T/2 is within the snapshots, snapped to the nearest snapshot whose three followers at +T/2, +T, +3T/2 exist (times matched to
-    within ``tolerance`` periods). When there is no such peak (a run shorter than
+    whose t0 + 3T/2 is within the snapshots, snapped to the nearest snapshot whose
+    three followers at +T/2, +T, +3T/2 exist (times matched to within ``tolerance``
+    periods). When there is no such peak (a run shorter than
     settling + 3/2 periods) the panels are the last four half-period-spaced snapshots."""
     snapshots = np.asarray(snapshot_times, dtype=float)
     offsets = np.asarray(PANEL_OFFSETS) * period
