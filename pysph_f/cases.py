@@ -20,6 +20,8 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import importlib.resources
+import math
+import os
 import tomllib
 import types
 import typing
@@ -27,9 +29,11 @@ from dataclasses import dataclass
 from importlib.resources.abc import Traversable
 from pathlib import Path
 
+from . import input_files
 from .errors import CaseError
 from .io.h5part import FIELDS, REQUIRED_FIELDS
 from .scenes.base import Scene
+from .scenes.checks import excerpt
 from .scheme import Scheme
 
 SECTIONS = ("case", "scene", "scheme", "run", "output")
@@ -42,6 +46,10 @@ class RunSettings:
     t_end: float
     probe_interval: float
 
+    def __post_init__(self):  # also when built in Python, not from a case file
+        for key in ("t_end", "probe_interval"):
+            _positive(f"run.{key}", getattr(self, key))
+
 
 @dataclass(frozen=True)
 class OutputSettings:
@@ -50,6 +58,20 @@ class OutputSettings:
     checkpoint_every: int = 1
     figures: bool = True
     animation: bool = False
+
+    def __post_init__(self):
+        _positive("output.interval", self.interval)
+        if isinstance(self.fields, str) or not all(name in FIELDS for name in self.fields):
+            raise CaseError("output.fields", f"{excerpt(self.fields)} are not fields of "
+                                             f"{', '.join(FIELDS)}")
+        if isinstance(self.checkpoint_every, bool) or not isinstance(self.checkpoint_every, int) \
+                or self.checkpoint_every < 1:
+            raise CaseError("output.checkpoint_every",
+                            f"must be >= 1, got {excerpt(self.checkpoint_every)}")
+        for key in ("figures", "animation"):
+            if not isinstance(getattr(self, key), bool):
+                raise CaseError(f"output.{key}", f"must be true or false, got "
+                                                 f"{excerpt(getattr(self, key))}")
 
 
 @dataclass
@@ -62,6 +84,8 @@ class Case:
     run: RunSettings
     output: OutputSettings
     warnings: list[str] = dataclasses.field(default_factory=list)
+    #: the case file it was read from (None: a built-in case, or built in Python)
+    source: Path | None = None
 
     def resolved(self) -> dict:
         """Every parameter, defaults included: the document that reproduces this case."""
@@ -113,30 +137,55 @@ def builtin_cases() -> dict[str, Traversable]:
     return {entry.name[:-len(".toml")]: entry for entry in sorted(files, key=lambda e: e.name)}
 
 
-def read_case_document(spec: str) -> tuple[dict, str]:
-    """The TOML document of a built-in case name or a case file, and its default name."""
-    builtin = builtin_cases()
-    path = Path(spec)
-    if spec in builtin and not path.is_file():
-        text, name, where = builtin[spec].read_text(), spec, f"built-in case {spec}"
-    elif path.suffix == ".toml" or path.is_file():
-        if not path.is_file():
-            raise CaseError(spec, "no such case file")
-        text, name, where = path.read_text(), path.stem, str(path)
-    else:
-        raise CaseError(spec, "not a built-in case (" + (", ".join(builtin) or "none found")
-                        + ") nor a .toml file")
+def _exists(spec: str) -> bool:
     try:
-        return tomllib.loads(text), name
+        os.stat(spec)
+    except (OSError, ValueError):  # missing, unreadable, too long, a null byte
+        return False
+    return True
+
+
+def _case_text(spec) -> tuple[str, str, str, Path | None]:
+    """(TOML text, default case name, where it came from, the file or None)."""
+    if not isinstance(spec, (str, os.PathLike)):
+        raise CaseError("case", f"expected a case name or a file name, got {excerpt(spec)}")
+    spec = os.fspath(spec)
+    builtin = builtin_cases()
+    exists = _exists(spec)
+    if spec in builtin and not (exists and os.path.isfile(spec)):
+        return builtin[spec].read_text(), spec, f"built-in case {spec}", None
+    if spec.endswith(".toml") or exists:
+        text = input_files.read_text(spec, "case file", input_files.CASE_BYTES)
+        return text, Path(spec).stem, input_files.shown(spec), Path(spec)
+    raise CaseError(input_files.shown(spec), "not a built-in case ("
+                    + (", ".join(builtin) or "none found") + ") nor a .toml file")
+
+
+def _parse_toml(text: str, where: str) -> dict:
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise CaseError(where, f"invalid TOML: {error}") from None
+    except RecursionError:
+        raise CaseError(where, "invalid TOML: arrays or tables nested too deeply") from None
+    except ValueError as error:  # an integer of thousands of digits
+        raise CaseError(where, f"invalid TOML: {str(error)[:80]}") from None
+
+
+def read_case_document(spec: str) -> tuple[dict, str]:
+    """The TOML document of a built-in case name or a case file, and its default name."""
+    text, name, where, _ = _case_text(spec)
+    return _parse_toml(text, where), name
 
 
 def load_case(spec: str, overrides: list[str] = ()) -> Case:
     """Read, override and validate a case: a built-in name or a path to a .toml file."""
-    document, name = read_case_document(spec)
+    text, name, where, source = _case_text(spec)
+    document = _parse_toml(text, where)
     apply_overrides(document, overrides)
-    return case_from_document(document, name)
+    case = case_from_document(document, name)
+    case.source = source
+    return case
 
 
 # --- --set overrides -----------------------------------------------------------------
@@ -147,11 +196,13 @@ def parse_override(text: str) -> tuple[str, str, object]:
     target, separator, raw = text.partition("=")
     parts = target.strip().split(".")
     if not separator or len(parts) != 2 or not all(parts):
-        raise CaseError(f"--set {text}", "expected section.key=value, "
+        raise CaseError(f"--set {_short(text)}", "expected section.key=value, "
                                          "for example scene.resolution=40")
     try:
         value = tomllib.loads(f"value = {raw.strip()}")["value"]
-    except tomllib.TOMLDecodeError:
+    except RecursionError:
+        raise CaseError(f"--set {_short(target)}", "the value is nested too deeply") from None
+    except ValueError:  # not TOML (TOMLDecodeError), or an integer of thousands of digits
         value = raw.strip()
     return parts[0], parts[1], value
 
@@ -172,7 +223,15 @@ _TOML_TYPES = {bool: "boolean", int: "integer", float: "float", str: "string",
 
 
 def _describe(value) -> str:
-    return f"{_TOML_TYPES.get(type(value), type(value).__name__)} {value!r}"
+    return f"{_TOML_TYPES.get(type(value), type(value).__name__)} {excerpt(value)}"
+
+
+def _short(text: str, limit: int = 60) -> str:
+    """A key or table name for an error line: printable, at most ``limit`` characters."""
+    text = str(text)
+    if not text.isprintable():
+        text = text.encode("unicode_escape").decode("ascii")
+    return text if len(text) <= limit else f"{text[:limit - 5]}...{text[-2:]}"
 
 
 def coerce(key: str, value, hint):
@@ -182,7 +241,11 @@ def coerce(key: str, value, hint):
     if hint is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise CaseError(key, f"expected a number, got {_describe(value)}")
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:
+            raise CaseError(key, f"must be a finite number, got an integer of "
+                                 f"{len(str(value))} digits") from None
     if hint in (int, bool, str):
         if type(value) is not hint:
             expected = {int: "an integer", bool: "true or false", str: "a string"}[hint]
@@ -202,7 +265,7 @@ def coerce(key: str, value, hint):
         raise CaseError(key, f"got {_describe(value)}, expected one of {options}")
     if origin is typing.Literal:
         if value not in args:
-            raise CaseError(key, f"{value!r} is not one of {', '.join(map(repr, args))}")
+            raise CaseError(key, f"{excerpt(value)} is not one of {', '.join(map(repr, args))}")
         return value
     if origin in (tuple, list):
         if not isinstance(value, (list, tuple)):
@@ -224,9 +287,10 @@ def _check_keys(section: str, table, known: list[str]) -> None:
         raise CaseError(section, f"expected a table [{section}], got {_describe(table)}")
     for key in table:
         if key not in known:
-            close = difflib.get_close_matches(key, known, n=1)
+            close = difflib.get_close_matches(key[:100], known, n=1)
             hint = f"did you mean {close[0]}? " if close else ""
-            raise CaseError(f"{section}.{key}", f"unknown key; {hint}known: {', '.join(known)}")
+            raise CaseError(f"{section}.{_short(key)}",
+                            f"unknown key; {hint}known: {', '.join(known)}")
 
 
 def _typed_table(section: str, table: dict, cls) -> dict:
@@ -244,10 +308,46 @@ def _prefixed(section: str, error: CaseError) -> CaseError:
     return CaseError(parameter, error.reason)
 
 
+#: a case name is a folder name: the file systems' NAME_MAX is 255 bytes
+NAME_BYTES = 200
+
+
+def _check_run_name(name: str) -> None:
+    if not name or "/" in name or name.startswith(".") or not name.isprintable():
+        raise CaseError("case.name", f"{excerpt(name)} cannot name a run folder")
+    if len(name.encode()) > NAME_BYTES:
+        raise CaseError("case.name", f"{excerpt(name)} is {len(name.encode())} bytes long; a "
+                                     f"run folder's name takes at most {NAME_BYTES}")
+
+
 def _positive(key: str, value: float) -> float:
-    if not value > 0 or value == float("inf"):
-        raise CaseError(key, f"must be a positive, finite number, got {value}")
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise CaseError(key, f"expected a number, got {_describe(value)}")
+    try:
+        finite = math.isfinite(value)
+    except OverflowError:
+        finite = False
+    if not (finite and value > 0):
+        raise CaseError(key, f"must be a positive, finite number, got "
+                             f"{value if finite or isinstance(value, float) else 'a huge integer'}")
     return value
+
+
+def _derived(key: str, value: float, what: str) -> float:
+    """A default derived from the scene's parameters: if it is unusable, the scene's
+    parameters are to blame, not the key that was left out."""
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        raise CaseError("scene", f"the scene's {what} is {value}, not a positive finite "
+                                 f"number: check its parameters, or set {key}")
+    return float(value)
+
+
+def _run_value(table: dict, key: str, default: float) -> float:
+    name = f"run.{key}"
+    if key not in table:
+        return _derived(name, default, {"t_end": "standard run length",
+                                        "probe_interval": "probe interval"}[key])
+    return _positive(name, coerce(name, table[key], float))
 
 
 def case_from_document(document: dict, default_name: str) -> Case:
@@ -256,7 +356,7 @@ def case_from_document(document: dict, default_name: str) -> Case:
         if section not in SECTIONS:
             reason = "unknown table" if isinstance(document[section], dict) else \
                 "unknown top-level key (keys belong in a table such as [scene])"
-            raise CaseError(section, f"{reason}; known tables: {', '.join(SECTIONS)}")
+            raise CaseError(_short(section), f"{reason}; known tables: {', '.join(SECTIONS)}")
 
     case_table = document.get("case", {})
     _check_keys("case", case_table, ["scene", "name", "description"])
@@ -268,12 +368,11 @@ def case_from_document(document: dict, default_name: str) -> Case:
     scenes = scene_classes()
     scene_name = case_table["scene"]
     if scene_name not in scenes:
-        raise CaseError("case.scene", f"unknown scene {scene_name!r}; known: "
+        raise CaseError("case.scene", f"unknown scene {excerpt(scene_name)}; known: "
                                       + ", ".join(scenes))
     scene_class = scenes[scene_name]
     name = case_table.get("name", default_name)
-    if not name or "/" in name or name.startswith("."):
-        raise CaseError("case.name", f"{name!r} cannot name a run folder")
+    _check_run_name(name)
 
     scheme_values = _typed_table("scheme", document.get("scheme", {}), Scheme)
     try:
@@ -291,11 +390,9 @@ def case_from_document(document: dict, default_name: str) -> Case:
 
     run_table = document.get("run", {})
     _check_keys("run", run_table, ["t_end", "probe_interval"])
-    run = RunSettings(
-        t_end=_positive("run.t_end", coerce("run.t_end", run_table.get(
-            "t_end", scene.default_t_end), float)),
-        probe_interval=_positive("run.probe_interval", coerce("run.probe_interval", run_table.get(
-            "probe_interval", scene.default_probe_interval), float)))
+    run = RunSettings(t_end=_run_value(run_table, "t_end", scene.default_t_end),
+                      probe_interval=_run_value(run_table, "probe_interval",
+                                                scene.default_probe_interval))
 
     output = _output_settings(document.get("output", {}), run.t_end,
                               scene.default_output_interval)
@@ -309,12 +406,17 @@ def _output_settings(table: dict, t_end: float, scene_interval: float | None) ->
     _check_keys("output", table, known)
     hints = typing.get_type_hints(OutputSettings)
     values = {key: coerce(f"output.{key}", value, hints[key]) for key, value in table.items()}
-    values.setdefault("interval", scene_interval or t_end / DEFAULT_SNAPSHOTS)
-    _positive("output.interval", values["interval"])
+    if "interval" in values:
+        _positive("output.interval", values["interval"])
+    else:
+        values["interval"] = _derived("output.interval",
+                                      scene_interval or t_end / DEFAULT_SNAPSHOTS,
+                                      "output interval")
     fields = values.get("fields", FIELDS)
     for name in fields:
         if name not in FIELDS:
-            raise CaseError("output.fields", f"unknown field {name!r}; known: {', '.join(FIELDS)}")
+            raise CaseError("output.fields", f"unknown field {excerpt(name)}; known: "
+                                             f"{', '.join(FIELDS)}")
     # geometry and identity are always written; keep the declared order canonical
     values["fields"] = tuple(name for name in FIELDS if name in set(fields) | set(REQUIRED_FIELDS))
     if values.get("checkpoint_every", 1) < 1:

@@ -17,11 +17,10 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import sys
 from pathlib import Path
 
-from . import __version__
+from . import __version__, input_files, run_files, run_size
 from .cases import load_case
 from .errors import CaseError
 from .io.run_directory import RunDirectory
@@ -92,14 +91,26 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: longest line the command line prints about a bad input
+LINE_LIMIT = 400
+
+
+def _one_line(message: str) -> str:
+    """``message`` on one printable line of at most LINE_LIMIT characters (values and
+    names in errors are user input: newlines, control characters, megabytes)."""
+    text = "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                   for c in str(message)[:4 * LINE_LIMIT])
+    return text if len(text) <= LINE_LIMIT else text[:LINE_LIMIT - 3] + "..."
+
+
 def _say(message: str) -> None:
-    print(f"pysph-f: {message}", file=sys.stderr)
+    print(f"pysph-f: {_one_line(message)}", file=sys.stderr)
 
 
 def _command_run(args) -> int:
     # matplotlib (through post) is loaded only by the commands that plot
     from .post.figures import make_figures
-    from .run import restart_run, start_run
+    from .run import claim_output_folder, record_figures, restart_run, start_run
 
     if args.threads is not None:
         if args.threads < 1:
@@ -119,18 +130,14 @@ def _command_run(args) -> int:
         if args.case is None:
             raise CaseError("run", "needs a CASE (see `pysph-f cases`) or --restart DIR")
         case = load_case(args.case, args.overrides)
-        for warning in case.warnings:
+        out = args.out or DEFAULT_RUNS_FOLDER / case.name
+        directory = claim_output_folder(out, args.overwrite, case.source)
+        for warning in case.warnings + run_size.check_run(case, directory.path):
             _say(f"warning: {warning}")
-        directory = RunDirectory(args.out or DEFAULT_RUNS_FOLDER / case.name)
-        if directory.holds_run() and not args.overwrite:
-            raise CaseError(str(directory.path), "holds a run already: continue it with "
-                                                 f"--restart {directory.path}, or pass --overwrite")
-        if args.overwrite and directory.figures.is_dir():
-            shutil.rmtree(directory.figures)
         note = case.scene.preparation_note()
         if note and not args.quiet:
             _say(f"{case.name}: {note}")
-        result = start_run(case, directory.path, progress_for(case))
+        result = start_run(case, directory.path, progress_for(case), overwrite=args.overwrite)
 
     summary = result.summary
     if result.status == "ok":
@@ -146,23 +153,53 @@ def _command_run(args) -> int:
     output = result.case.output
     if output.figures and not args.no_plot:
         figures = make_figures(directory, with_animation=output.animation)
+        record_figures(directory, figures)
         _say(f"{len(figures)} figures in {directory.figures}")
     return EXIT_OK if result.ok else EXIT_FAILED
 
 
 def _run_directory(path: Path) -> RunDirectory:
+    """A run folder whose snapshot file is there, whole and a pysph_f one."""
+    input_files.check_folder(path, "run folder")
     directory = RunDirectory(path)
-    if not directory.snapshots.exists():
-        raise CaseError(str(path), "holds no run (no snapshots.h5part)")
+    if not os.path.lexists(directory.snapshots):
+        raise CaseError(input_files.shown(path), "holds no run (no snapshots.h5part)")
+    run_files.check_snapshots(directory.snapshots)
     return directory
 
 
 def _command_plot(args) -> int:
     from .post.figures import make_figures
+    from .run import record_figures
 
-    figures = make_figures(_run_directory(args.directory), with_animation=args.animation)
+    directory = _run_directory(args.directory)
+    if os.path.lexists(directory.figures) and not directory.figures.is_dir():
+        raise CaseError(input_files.shown(directory.figures), "is not a folder: the figures "
+                                                              "go there")
+    try:
+        figures = make_figures(directory, with_animation=args.animation)
+    except (OSError, KeyError) as error:  # damage HDF5 finds only when it reads the data
+        raise CaseError(input_files.shown(directory.snapshots),
+                        f"cannot be read to the end ({input_files.first_line(error)})") from None
+    record_figures(directory, figures)
     for path in figures:
         print(path)
+    return EXIT_OK
+
+
+def _command_info(args) -> int:
+    directory = _run_directory(args.directory)
+    if not os.path.lexists(directory.summary_file):
+        raise CaseError(input_files.shown(directory.path), "holds no run (no summary.json)")
+    run_files.check_summary(directory, snapshots=run_files.check_snapshots(directory.snapshots))
+    if os.path.lexists(directory.checkpoint):  # what --restart would continue from
+        run_files.check_checkpoint(directory.checkpoint)
+    try:
+        report = run_report(directory)
+    except (OSError, KeyError) as error:
+        raise CaseError(input_files.shown(directory.snapshots),
+                        f"cannot be read ({input_files.first_line(error)})") from None
+    print(report)
     return EXIT_OK
 
 
@@ -194,7 +231,7 @@ def main(argv: list[str] | None = None) -> int:
         elif args.command == "plot":
             return _command_plot(args)
         elif args.command == "info":
-            print(run_report(_run_directory(args.directory)))
+            return _command_info(args)
         elif args.command == "bench":
             return _command_bench(args)
         return EXIT_OK

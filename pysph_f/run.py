@@ -24,14 +24,17 @@ from __future__ import annotations
 import dataclasses
 import datetime
 import math
+import os
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable
 
+from . import input_files, run_files, run_size
 from .cases import Case, apply_overrides, case_from_document, parse_override
 from .errors import CaseError, SimulationError
 from .io.atomic import write_text_atomically
-from .io.checkpoint import Checkpoint, read_checkpoint, write_checkpoint
+from .io.checkpoint import Checkpoint, write_checkpoint
 from .io.h5part import SnapshotWriter, step_count
 from .io.probe_csv import write_probe_csv
 from .io.run_directory import RunDirectory
@@ -177,20 +180,114 @@ class _Run:
         return RunResult("ok", self.write_summary("ok"), self.directory, self.case)
 
 
-def start_run(case: Case, out_dir, progress: ProgressDisplay | None = None) -> RunResult:
-    """Run ``case`` from t = 0, writing into ``out_dir`` (created; old run files in it
-    are replaced). The solver is built, and the geometry checked, before any file is
-    written: a CaseError leaves the folder untouched."""
+#: what a run writes into its folder (figures/ holds the figures listed in FIGURE_LIST)
+RUN_FILES = ("case.toml", "snapshots.h5part", "snapshots.xdmf", "probes.csv", "checkpoint.h5",
+             "summary.json")
+#: the figures folder's list of the figures pysph_f made, one name a line: what
+#: --overwrite may delete there
+FIGURE_LIST = ".pysph_f_figures"
+
+
+def record_figures(directory: RunDirectory, paths) -> None:
+    """Add figures made in ``directory.figures`` to its FIGURE_LIST."""
+    listing = directory.figures / FIGURE_LIST
+    names = set(_recorded_figures(directory)) | {Path(path).name for path in paths}
+    write_text_atomically(listing, "".join(f"{name}\n" for name in sorted(names)))
+
+
+def _recorded_figures(directory: RunDirectory) -> list[str]:
+    listing = directory.figures / FIGURE_LIST
+    try:
+        text = listing.read_text() if listing.is_file() else ""
+    except (OSError, UnicodeDecodeError):
+        return []
+    # names only: a line with a separator is no figure of ours
+    return [name for name in text.splitlines() if name and "/" not in name and name != ".."]
+
+
+def claim_output_folder(out_dir, overwrite: bool = True, case_source=None) -> RunDirectory:
+    """The folder a new run writes into, checked so that nothing the run did not write
+    is lost: it may be new, empty, or hold a run (replaced only with ``overwrite``).
+    A folder that holds other files but no run takes the run beside them (``overwrite``)
+    only if none of them has the name of a run's file; the case file being run is never
+    written over. Nothing is created (see _create_folder)."""
+    text = os.fspath(out_dir) if isinstance(out_dir, (str, os.PathLike)) else None
+    if not text or "\0" in text:
+        raise CaseError("--out", f"{input_files.shown(out_dir) or 'an empty name'} cannot "
+                                 f"name a folder")
+    directory = RunDirectory(Path(text))
+    name = input_files.shown(directory.path)
+    try:
+        exists = directory.path.exists()
+        entries = sorted(os.listdir(directory.path)) if directory.path.is_dir() else None
+    except OSError as error:
+        raise CaseError(name, f"cannot be used as the output folder ({error.strerror})") from None
+    if exists and entries is None:
+        raise CaseError(name, "is a file, not a folder: it cannot take a run")
+    if case_source is not None and (directory.case_file.exists() and
+                                    os.path.samefile(case_source, directory.case_file)):
+        raise CaseError(input_files.shown(directory.case_file),
+                        "is the case file being run, and the run writes its resolved case "
+                        "there: give another --out, or copy the case file elsewhere")
+    entries = entries or []
+    holds_run = directory.holds_run() or directory.summary_file.exists()
+    if holds_run and not overwrite:
+        raise CaseError(name, f"holds a run already: continue it with --restart {name}, "
+                              f"or pass --overwrite")
+    if not holds_run:
+        # a run's own temporary files (.NAME.tmp) do not count
+        others = [entry for entry in entries
+                  if not (entry.startswith(".") and entry.endswith(".tmp"))]
+        clashing = [entry for entry in others if entry in RUN_FILES or entry == "figures"]
+        if clashing:
+            raise CaseError(input_files.shown(directory.path / clashing[0]),
+                            "is not from a run (the folder holds no run), and the run would "
+                            "write over it: choose a new or empty folder")
+        if others and not overwrite:
+            listed = ", ".join(others[:3]) + (", ..." if len(others) > 3 else "")
+            raise CaseError(name, f"holds files but no run ({input_files.shown(listed)}): "
+                                  f"choose a new or empty folder, or pass --overwrite to "
+                                  f"write the run beside them")
+    if exists and not os.access(directory.path, os.W_OK | os.X_OK):
+        raise CaseError(name, "cannot be written (permission denied)")
+    return directory
+
+
+def _create_folder(directory: RunDirectory) -> None:
+    try:
+        directory.path.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise CaseError(input_files.shown(directory.path),
+                        f"cannot be created ({error.strerror})") from None
+
+
+def _remove_old_run(directory: RunDirectory) -> None:
+    """The files of the run being replaced that the new run would not rewrite at once:
+    its checkpoint and summary, and the figures pysph_f listed as made."""
+    directory.checkpoint.unlink(missing_ok=True)
+    directory.summary_file.unlink(missing_ok=True)
+    for name in _recorded_figures(directory):
+        (directory.figures / name).unlink(missing_ok=True)
+    (directory.figures / FIGURE_LIST).unlink(missing_ok=True)
+
+
+def start_run(case: Case, out_dir, progress: ProgressDisplay | None = None,
+              overwrite: bool = True) -> RunResult:
+    """Run ``case`` from t = 0, writing into ``out_dir``. The run's size is estimated
+    and checked against this machine (pysph_f.run_size), the folder checked
+    (claim_output_folder: a run in it is replaced only with ``overwrite``, files that
+    are not a run's never), and the solver built, with its geometry checked, before
+    any file is written: a CaseError leaves the folder untouched."""
+    run_size.check_run(case, out_dir)
+    directory = claim_output_folder(out_dir, overwrite, case.source)
     settling = None
     if progress is not None and case.scene.preparation_time > 0:
         settling = ProgressDisplay(f"{progress.label} (preparing t = 0)",
                                    case.scene.preparation_time, case.scene.time_scale,
                                    stream=progress.stream)
     solver = case.scene.solver(case.run.probe_interval, progress=settling)
-    directory = RunDirectory(out_dir)
-    directory.path.mkdir(parents=True, exist_ok=True)
-    directory.checkpoint.unlink(missing_ok=True)
-    directory.summary_file.unlink(missing_ok=True)
+    _create_folder(directory)
+    _remove_old_run(directory)
     resolved = case.resolved()
     write_text_atomically(directory.case_file, toml_text(
         resolved, f"Resolved case {case.name}: every parameter, defaults included."))
@@ -218,14 +315,25 @@ def restart_run(out_dir, overrides: list[str] = (),
     change run.t_end and the [output] keys; ``progress_factory`` makes the progress
     display once the case is known."""
     directory = RunDirectory(out_dir)
-    if not directory.checkpoint.exists():
-        raise CaseError(str(directory.path), "holds no checkpoint.h5 to restart from")
+    input_files.check_folder(directory.path, "run folder")
+    if not os.path.lexists(directory.checkpoint):
+        raise CaseError(input_files.shown(directory.path),
+                        "holds no checkpoint.h5 to restart from")
     _check_restart_overrides(overrides)
-    checkpoint = read_checkpoint(directory.checkpoint)
+    checkpoint = run_files.read_checkpoint(directory.checkpoint)
+    if os.path.lexists(directory.snapshots):  # opened below: a FIFO would hang
+        input_files.check_file(directory.snapshots, "snapshot file")
     state = checkpoint.state
     document = state["case"]
     apply_overrides(document, overrides)
-    case = case_from_document(document, document["case"]["name"])
+    try:
+        case = case_from_document(document, document["case"]["name"])
+    except CaseError as error:
+        if overrides:
+            raise
+        raise run_files.damaged(directory.checkpoint, f"its case is not valid: {error}") \
+            from None
+    run_size.check_run(case, directory.path, t_start=checkpoint.clock["t"])
 
     solver = case.scene.solver(case.run.probe_interval, particles=checkpoint.particles)
     if solver.series.names != checkpoint.probe_names:

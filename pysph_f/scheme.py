@@ -24,7 +24,7 @@ class Scheme:
     """Scheme options.
 
     kernel        smoothing kernel: wendland_c2, cubic_spline or quintic_spline
-    h_ratio       smoothing length over particle spacing, h = h_ratio dx, in [1.2, 2.0]
+    h_ratio       smoothing length over particle spacing, h = h_ratio dx, in [1.2, 3.0]
     c_factor      sound speed over the scene's reference speed (Mach <= 1 / c_factor)
     rho0          reference density of the fluid [kg/m^3]
     gamma         Tait exponent
@@ -57,8 +57,9 @@ class Scheme:
     def validate(self) -> None:
         def choice(name, options):
             value = getattr(self, name)
-            if value not in options:
-                raise CaseError(name, f"{value!r} is not one of {', '.join(options)}")
+            if not isinstance(value, str) or value not in options:
+                shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:55] + "..."
+                raise CaseError(name, f"{shown} is not one of {', '.join(options)}")
 
         def number(name, lo, hi, lo_open=False, integer=False):
             value = getattr(self, name)
@@ -66,16 +67,22 @@ class Scheme:
             if isinstance(value, bool) or not isinstance(value, kind):
                 raise CaseError(name, f"expected {'an integer' if integer else 'a number'}, "
                                       f"got {type(value).__name__}")
-            if not math.isfinite(value) or value < lo or value > hi or (lo_open and value == lo):
+            try:
+                finite = math.isfinite(value)
+            except OverflowError:  # an integer beyond any float
+                finite = False
+            if not finite or value < lo or value > hi or (lo_open and value == lo):
                 bracket = "(" if lo_open else "["
-                raise CaseError(name, f"{value} is outside {bracket}{lo}, {hi}]")
+                shown = "an integer beyond any float" if isinstance(value, int) and not finite \
+                    else value
+                raise CaseError(name, f"{shown} is outside {bracket}{lo}, {hi}]")
 
         choice("kernel", KERNELS)
         choice("diffusion", DIFFUSION_FORMS)
         choice("reinit", REINIT_FORMS)
-        number("h_ratio", 1.2, 2.0)
+        number("h_ratio", 1.2, 3.0)
         number("c_factor", 3.0, 200.0)
-        number("rho0", 0.0, 1e5, lo_open=True)
+        number("rho0", 1e-3, 1e5)
         number("gamma", 1.0, 10.0, lo_open=True)
         number("alpha", 0.0, 1.0)
         number("delta", 0.0, 1.0)

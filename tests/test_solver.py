@@ -10,7 +10,7 @@ from pysph_f.lattice import block
 
 
 @pytest.mark.parametrize("option, value", [
-    ("kernel", "gaussian"), ("h_ratio", 0.9), ("h_ratio", 2.5), ("c_factor", 1.0),
+    ("kernel", "gaussian"), ("h_ratio", 0.9), ("h_ratio", 3.5), ("c_factor", 1.0),
     ("alpha", -0.1), ("diffusion", "fick"), ("delta", 2.0), ("reinit", "always"),
     ("reinit_every", 0), ("reinit_every", 2.5), ("cfl", 0.0), ("cfl", 0.9),
     ("force_cfl", -1.0), ("gamma", 0.0), ("rho0", -1000.0), ("h_ratio", "wide"),

@@ -11,12 +11,14 @@ import math
 from abc import ABC, abstractmethod
 from typing import ClassVar
 
+from .. import run_size
 from ..motion import Motion
 from ..particles import ParticleSet
 from ..probes import Probe
 from ..progress import ProgressDisplay
 from ..scheme import Scheme
 from ..solver import Domain, Solver
+from . import checks
 
 
 class Scene(ABC):
@@ -86,6 +88,13 @@ class Scene(ABC):
         """Prescribed motion of the body particles, if any."""
         return None
 
+    def estimated_particles(self) -> float:
+        """Particles the scene will build, from its geometry alone (nothing is built):
+        what pysph_f.run_size checks before a run. By default the most that the
+        domain box holds at one particle per dx^2; scenes give their exact count."""
+        domain = self.domain()
+        return (domain.hi[0] - domain.lo[0]) * (domain.hi[1] - domain.lo[1]) / self.dx**2
+
     @property
     def preparation_time(self) -> float:
         """Simulated time [s] that initial_particles() runs before t = 0 (0: none)."""
@@ -102,7 +111,10 @@ class Scene(ABC):
         """A solver from t = 0 on the scene's initial state, or on ``particles`` (a
         restart's checkpoint: then no initial state is built). ``progress`` shows the
         preparation of the initial state, where there is one."""
-        interval = self.default_probe_interval if probe_interval is None else probe_interval
+        interval = self.default_probe_interval if probe_interval is None else \
+            checks.number("probe_interval", probe_interval, positive=True, unit="s")
+        if particles is None:  # refuse what this machine cannot hold before building it
+            run_size.check_particle_memory(self)
         return Solver(self.initial_particles(progress) if particles is None else particles,
                       self.scheme, self.dx, self.c0, self.domain(),
                       gravity=(0.0, -self.gravity), motion=self.motion(),

@@ -19,6 +19,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from .. import run_size
 from ..errors import CaseError
 from ..lattice import block, box_walls
 from ..particles import ParticleSet
@@ -26,6 +27,7 @@ from ..probes import Probe
 from ..scheme import Scheme
 from ..signals import moving_average
 from ..solver import Domain
+from . import checks
 from .base import Scene
 from .building import still_water, walls
 
@@ -66,16 +68,17 @@ class DamBreak(Scene):
     scheme: Scheme = field(default_factory=Scheme)
 
     def __post_init__(self):
-        self.pressure_probes = tuple(float(y) for y in self.pressure_probes)
-        for name in ("column_height", "column_length", "tank_length", "tank_height",
-                     "gravity", "t_end_star", "front_band"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-                raise CaseError(name, f"must be a positive number, got {value!r}")
-        if not isinstance(self.lid, bool):
-            raise CaseError("lid", f"must be true or false, got {self.lid!r}")
-        if not isinstance(self.resolution, int) or isinstance(self.resolution, bool):
-            raise CaseError("resolution", f"must be an integer H/dx, got {self.resolution!r}")
+        checks.scheme("scheme", self.scheme)
+        for name in ("column_height", "column_length", "tank_length", "tank_height"):
+            setattr(self, name, checks.length(name, getattr(self, name)))
+        self.lid = checks.boolean("lid", self.lid)
+        self.resolution = checks.resolution("resolution", self.resolution, 1, "H/dx")
+        self.front_band = checks.number("front_band", self.front_band, 0.0, 100.0,
+                                            positive=True)
+        self.gravity = checks.gravity("gravity", self.gravity)
+        self.t_end_star = checks.duration("t_end_star", self.t_end_star)
+        self.pressure_probes = checks.sequence("pressure_probes", self.pressure_probes,
+                                                   checks.number)
         if self.column_length > self.tank_length:
             raise CaseError("column_length", f"{self.column_length} m exceeds the tank length "
                                              f"{self.tank_length} m: the fluid is outside the tank")
@@ -91,6 +94,11 @@ class DamBreak(Scene):
             if not 0 < y < self.tank_height:
                 raise CaseError("pressure_probes", f"probe height {y} m is not on the "
                                                    f"downstream wall (0, {self.tank_height})")
+
+    def estimated_particles(self) -> float:
+        return run_size.block_particles(self.column_length, self.column_height, self.dx) \
+            + run_size.box_wall_particles(self.tank_length, self.tank_height, self.dx,
+                                          self.scheme.wall_layers(), top=self.lid)
 
     # --- scales ----------------------------------------------------------------
 

@@ -14,12 +14,14 @@ from typing import ClassVar
 
 import numpy as np
 
+from .. import run_size
 from ..errors import CaseError
 from ..lattice import block, box_walls
 from ..particles import ParticleSet
 from ..probes import Probe
 from ..scheme import Scheme
 from ..solver import Domain
+from . import checks
 from .base import Scene
 from .building import still_water, walls
 
@@ -50,23 +52,25 @@ class HydrostaticTank(Scene):
     scheme: Scheme = field(default_factory=Scheme)
 
     def __post_init__(self):
-        if not self.depth > 0:
-            raise CaseError("depth", f"must be positive, got {self.depth}")
-        if not self.width > 0:
-            raise CaseError("width", f"must be positive, got {self.width}")
+        checks.scheme("scheme", self.scheme)
+        self.depth = checks.length("depth", self.depth)
+        self.width = checks.length("width", self.width)
         if self.wall_height is None:
             self.wall_height = 1.5 * self.depth
+        self.wall_height = checks.length("wall_height", self.wall_height)
+        self.resolution = checks.resolution("resolution", self.resolution, 4, "H/dx")
+        self.gravity = checks.gravity("gravity", self.gravity)
+        self.t_end_star = checks.duration("t_end_star", self.t_end_star)
         if self.wall_height < self.depth:
             raise CaseError("wall_height", f"{self.wall_height} is below the water depth "
                                            f"{self.depth}: the fluid would be outside the tank")
-        if not (isinstance(self.resolution, int) and self.resolution >= 4):
-            raise CaseError("resolution", f"need an integer H/dx >= 4, got {self.resolution}")
         if self.width / self.dx < 2 * self.scheme.support_factor * self.scheme.h_ratio:
             raise CaseError("resolution", "too coarse: the tank is narrower than two kernel supports")
-        if not self.gravity > 0:
-            raise CaseError("gravity", f"must be positive, got {self.gravity}")
-        if not self.t_end_star > 0:
-            raise CaseError("t_end_star", f"must be positive, got {self.t_end_star}")
+
+    def estimated_particles(self) -> float:
+        return run_size.block_particles(self.width, self.depth, self.dx) \
+            + run_size.box_wall_particles(self.width, self.wall_height, self.dx,
+                                          self.scheme.wall_layers())
 
     @property
     def dx(self) -> float:

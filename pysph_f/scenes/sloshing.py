@@ -30,6 +30,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from .. import input_files, run_size
 from ..errors import CaseError
 from ..lattice import block, box_walls
 from ..linear_sloshing import LinearSloshing, natural_period
@@ -40,20 +41,13 @@ from ..progress import ProgressDisplay
 from ..scheme import Scheme
 from ..signals import fit_damped_oscillation, moving_average
 from ..solver import Domain, Solver
+from . import checks
 from .base import Scene
 from .building import walls
 
 FORCINGS = ("sway", "roll", "table", "none")
 #: velocity resets per natural period while the still water settles
 SETTLE_STEPS_PER_PERIOD = 25
-
-
-def _number(name: str, value, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise CaseError(name, f"must be a finite number, got {value!r}")
-    if positive and not value > 0:
-        raise CaseError(name, f"must be positive, got {value!r}")
-    return float(value)
 
 
 @dataclass
@@ -126,54 +120,57 @@ class SloshingTank(Scene):
     scheme: Scheme = field(default_factory=Scheme)
 
     def __post_init__(self):
-        self.breadth = _number("breadth", self.breadth, positive=True)
+        checks.scheme("scheme", self.scheme)
+        self.breadth = checks.length("breadth", self.breadth)
         if self.tank_height is None:
             self.tank_height = self.breadth
-        self.tank_height = _number("tank_height", self.tank_height, positive=True)
-        if not isinstance(self.lid, bool):
-            raise CaseError("lid", f"must be true or false, got {self.lid!r}")
-        self.filling = _number("filling", self.filling, positive=True)
-        if not isinstance(self.resolution, int) or isinstance(self.resolution, bool) \
-                or self.resolution < 1:
-            raise CaseError("resolution", f"must be a positive integer L/dx, got "
-                                          f"{self.resolution!r}")
-        if self.forcing not in FORCINGS:
-            raise CaseError("forcing", f"{self.forcing!r} is not one of {', '.join(FORCINGS)}")
-        if self.ramp_shape not in RAMP_SHAPES:
-            raise CaseError("ramp_shape", f"{self.ramp_shape!r} is not one of "
-                                          f"{', '.join(RAMP_SHAPES)}")
+        self.tank_height = checks.length("tank_height", self.tank_height)
+        self.lid = checks.boolean("lid", self.lid)
+        self.filling = checks.number("filling", self.filling, 1e-6, 1e6, positive=True)
+        self.resolution = checks.resolution("resolution", self.resolution, 1, "L/dx")
+        checks.choice("forcing", self.forcing, FORCINGS)
+        checks.choice("ramp_shape", self.ramp_shape, RAMP_SHAPES)
         if self.table_angle_unit not in ("rad", "deg"):
-            raise CaseError("table_angle_unit", f"{self.table_angle_unit!r} is not rad or deg")
-        self.sway_amplitude = _number("sway_amplitude", self.sway_amplitude)
-        self.roll_amplitude = _number("roll_amplitude", self.roll_amplitude)
-        self.period_ratio = _number("period_ratio", self.period_ratio, positive=True)
+            raise CaseError("table_angle_unit", f"{checks.excerpt(self.table_angle_unit)} is not "
+                                                f"rad or deg")
+        if not isinstance(self.motion_table, str):
+            raise CaseError("motion_table", f"must be a file name, got "
+                                            f"{checks.excerpt(self.motion_table)}")
+        self.sway_amplitude = checks.length("sway_amplitude", self.sway_amplitude, positive=False)
+        self.roll_amplitude = checks.number("roll_amplitude", self.roll_amplitude)
+        self.period_ratio = checks.number("period_ratio", self.period_ratio, 1e-3, 1e3,
+                                          positive=True)
         if self.period is not None:
-            self.period = _number("period", self.period, positive=True)
-        self.ramp_periods = _number("ramp_periods", self.ramp_periods)
-        if self.ramp_periods < 0:
-            raise CaseError("ramp_periods", f"must be >= 0, got {self.ramp_periods}")
-        self.t_end_periods = _number("t_end_periods", self.t_end_periods, positive=True)
-        self.gravity = _number("gravity", self.gravity, positive=True)
-        self.initial_tilt = _number("initial_tilt", self.initial_tilt)
-        self.settle_periods = _number("settle_periods", self.settle_periods)
-        if not 0 <= self.settle_periods <= 100:
-            raise CaseError("settle_periods", f"must be in [0, 100], got {self.settle_periods}")
+            self.period = checks.number("period", self.period, 1e-4, 1e6, positive=True, unit="s")
+        self.ramp_periods = checks.number("ramp_periods", self.ramp_periods, 0.0, 1e4)
+        self.t_end_periods = checks.duration("t_end_periods", self.t_end_periods)
+        self.gravity = checks.gravity("gravity", self.gravity)
+        self.initial_tilt = checks.length("initial_tilt", self.initial_tilt, positive=False)
+        self.settle_periods = checks.number("settle_periods", self.settle_periods, 0.0, 100.0)
         if self.roll_axis is None:
             self.roll_axis = (0.5 * self.breadth, 0.0)
-        if len(self.roll_axis) != 2:
-            raise CaseError("roll_axis", f"expected (x, y), got {self.roll_axis!r}")
-        self.roll_axis = tuple(_number(f"roll_axis[{k}]", v) for k, v in enumerate(self.roll_axis))
+        axis = checks.sequence("roll_axis", self.roll_axis,
+                               lambda name, value: checks.length(name, value, positive=False))
+        if len(axis) != 2:
+            raise CaseError("roll_axis", f"expected (x, y), got {checks.excerpt(self.roll_axis)}")
+        self.roll_axis = axis
         if self.wall_probe_distance is None:
             self.wall_probe_distance = 0.05 * self.breadth
-        self.wall_probe_distance = _number("wall_probe_distance", self.wall_probe_distance,
-                                           positive=True)
-        self.elevation_probes = tuple(_number("elevation_probes", x) for x in self.elevation_probes)
+        self.wall_probe_distance = checks.length("wall_probe_distance", self.wall_probe_distance)
+        self.elevation_probes = checks.sequence("elevation_probes", self.elevation_probes,
+                                                checks.number)
         if self.pressure_probes is None:
             self.pressure_probes = (0.5 * self.depth, self.depth)
-        self.pressure_probes = tuple(_number("pressure_probes", y) for y in self.pressure_probes)
+        self.pressure_probes = checks.sequence("pressure_probes", self.pressure_probes,
+                                               checks.number)
         self._check_geometry()
         if self.forcing == "table":
             self._table = self._read_table()
+
+    def estimated_particles(self) -> float:
+        return run_size.block_particles(self.breadth, self.depth, self.dx) \
+            + run_size.box_wall_particles(self.breadth, self.tank_height, self.dx,
+                                          self.scheme.wall_layers(), top=self.lid)
 
     def _check_geometry(self) -> None:
         h, L, H = self.depth, self.breadth, self.tank_height
@@ -210,6 +207,11 @@ class SloshingTank(Scene):
         if not self.motion_table:
             raise CaseError("motion_table", "forcing = \"table\" needs a CSV file "
                                             "(columns t, x, y, theta)")
+        # a FIFO, a folder, a binary or oversized file: one line, before CSV reads it
+        try:
+            input_files.read_text(self.motion_table, "file", input_files.TABLE_BYTES)
+        except CaseError as error:
+            raise CaseError("motion_table", f"{error.parameter}: {error.reason}") from None
         table = TabulatedMotion.from_csv(Path(self.motion_table), pivot=self.roll_axis,
                                          angle_unit=self.table_angle_unit)
         if table.times[0] > 0:
