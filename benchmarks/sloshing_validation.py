@@ -11,10 +11,17 @@ its figures come from `pysph-f plot`; a finished run is not run again. The runs:
   L/dx = 50, 100, 200: the period and decay rate of the wall elevations (least-squares
   fit of a decaying cosine) against T1 of linear theory; which term took the energy
   (the budget's viscous and diffusive dissipation and the wall condition's work).
+- natural_50_h<h/dx>, natural_100_h2.0, natural_50_tilt<a>: the same with h/dx = 1.5,
+  2 and 3, and with tilts of 0.005 L and 0.02 L: how the period error depends on the
+  number of neighbours, on dx at fixed h/dx, and on the amplitude.
 - linear_<L/dx>: the built-in sloshing-linear case (A = 0.005 L, T = 1.3 T1, h = 0.35 L,
   10 periods from rest, two-period ramp) at L/dx = 50, 100, 200: RMS of the wall
   elevations against the linear modal solution, over the steady linear amplitude; the
   horizontal force against linear theory (RMS over RMS); the energy residual.
+- linear_50_A<A>: the same with A = 0.0025 L and 0.01 L: the symmetric (second-order)
+  part of the response grows with A, the linear error does not.
+- linear_<L/dx>_h2.0: the same on h/dx = 2 (the linear case's scheme before
+  2026-12-16) at L/dx = 50 and 100.
 - second_<L/dx>: another tank, filling and period: L = 0.8 m, h = 0.2 L (below the
   critical depth, hard-spring), A = 0.005 L, T = 0.8 T1 (above resonance), 10 periods,
   at L/dx = 50 and 100.
@@ -23,10 +30,11 @@ its figures come from `pysph-f plot`; a finished run is not run again. The runs:
   a wall, the energy residual over the first 10 periods, run-up events at both walls.
 - roll_90: the sloshing-roll case (SPHERIC Test 10 geometry, 4 degrees at T1).
 
-The runs use the built-in cases' schemes (delta-SPH at h/dx = 2: without artificial
-viscosity in the linear and free runs, alpha = 0.01 in the violent and rolling ones)
-and let the still water settle for 2 T1 first. Run costs (2 cores): natural 200 ~40 min,
-linear 200 ~80 min, violent 200 ~60 min; the whole set about 4 hours. Timings in the report are from
+The runs use the built-in cases' schemes (delta-SPH: h/dx = 2.5 without artificial
+viscosity in the linear and free runs, h/dx = 2 with alpha = 0.01 in the violent and
+rolling ones) and let the still water settle for 2 T1 first. Run costs (2 cores):
+natural 200 ~65 min, linear 200 ~85 min, violent 200 ~60 min; the whole set about 5
+hours. Timings in the report are from
 these runs, on a machine that was doing other work too: benchmarks/sloshing_cost.py
 measures the cost alone.
 """
@@ -55,13 +63,27 @@ SECOND = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
           "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"]
 
 #: name -> (built-in case, overrides)
+FREE_DECAY = ['scene.forcing="none"', "scene.initial_tilt=0.01", "scene.t_end_periods=6"]
 RUNS = {
-    # with the linear case's scheme (pure delta-SPH, alpha = 0)
-    **{f"natural_{n}": ("sloshing", [f"scene.resolution={n}", "scene.forcing=\"none\"",
-                                     "scene.initial_tilt=0.01", "scene.t_end_periods=6",
-                                     "scheme.alpha=0.0"])
+    # with the linear case's scheme (pure delta-SPH, alpha = 0, h/dx = 2.5)
+    **{f"natural_{n}": ("sloshing-linear", [f"scene.resolution={n}", *FREE_DECAY])
        for n in (50, 100, 200)},
+    # the period error at L/dx = 50 against h/dx and the tilt: a discretisation error of
+    # the particles (it falls with more neighbours, not with dx at fixed h/dx)
+    **{f"natural_{n}_h{ratio}": ("sloshing-linear", [f"scene.resolution={n}", *FREE_DECAY,
+                                                     f"scheme.h_ratio={ratio}"])
+       for n, ratio in ((50, "1.5"), (50, "2.0"), (50, "3.0"), (100, "2.0"))},
+    **{f"natural_50_tilt{tilt}": ("sloshing-linear", ["scene.resolution=50", *FREE_DECAY,
+                                                      f"scene.initial_tilt={tilt}"])
+       for tilt in ("0.005", "0.02")},
     **{f"linear_{n}": ("sloshing-linear", [f"scene.resolution={n}"]) for n in (50, 100, 200)},
+    # the second-order (symmetric) response against the sway amplitude
+    **{f"linear_50_A{a}": ("sloshing-linear", ["scene.resolution=50",
+                                               f"scene.sway_amplitude={a}"])
+       for a in ("0.0025", "0.01")},
+    # the scheme before h/dx = 2.5 (2026-12-16)
+    **{f"linear_{n}_h2.0": ("sloshing-linear", [f"scene.resolution={n}", "scheme.h_ratio=2.0"])
+       for n in (50, 100)},
     **{f"second_{n}": ("sloshing-linear", [f"scene.resolution={n}", *SECOND])
        for n in (50, 100)},
     "violent_50": ("sloshing", ["scene.resolution=50", "scene.t_end_periods=30"]),
@@ -176,7 +198,8 @@ def describe(folder: Path, name: str) -> list[str]:
         return [f"{name}: not run"]
     run = RunView(directory)
     scene, probes, summary = run.scene, run.probes, run.directory.summary()
-    lines = [f"{name}: L/dx = {scene.resolution}, h/L = {scene.filling:g}, "
+    lines = [f"{name}: L/dx = {scene.resolution}, h/dx = {scene.scheme.h_ratio:g}, "
+             f"h/L = {scene.filling:g}, "
              f"T/T1 = {scene.forcing_period / scene.natural_period:.4g}, status "
              f"{summary['status']}, t = {summary['t'] / scene.forcing_period:.3g} periods",
              cost_line(run)]

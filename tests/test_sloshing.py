@@ -315,7 +315,7 @@ def test_wall_pressure_carries_the_wall_acceleration():
     wet = (ps.kind == BODY) & (ps.p != 0)        # dry wall particles take p = 0
     pairs = kernel_pairs(ps.x[wet], ps.y[wet], ps.x[ps.kind == FLUID], ps.y[ps.kind == FLUID],
                          np.ones(ps.n_fluid), KernelSpec(scheme.kernel, scheme.h_ratio * dx))
-    i, j = pairs.pairs.i, pairs.pairs.j
+    j = pairs.pairs.j
     rho_f, p_f = ps.rho[ps.kind == FLUID][j], ps.p[ps.kind == FLUID][j]
     extrapolated = p_f + rho_f * (-a * pairs.pairs.dx - g * pairs.pairs.dy)
     expected = pairs.sum(pairs.w * extrapolated) / pairs.sum(pairs.w)

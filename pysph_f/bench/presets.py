@@ -5,9 +5,11 @@ Antuono diffusion with delta = 0.1, alpha = 0.01, no re-initialisation, CFL 0.25
 so the plots show what each choice buys; one more combines the two cheapest choices
 that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4), and one is
 the linear sloshing case's (h/dx = 2 without artificial viscosity: pure delta-SPH;
-`h2.0`, with it, is the violent sloshing cases'). The quintic spline runs at
-h/dx = 1.2: its support is 3h, so that h keeps about as many neighbours (support
-3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather than 2.25 times as many.
+`h2.0`, with it, is the violent sloshing cases'; `h2.5_alpha0` is a wider kernel
+still, on which the free first mode's period error falls from -0.5 % to -0.25 %).
+The quintic spline runs at h/dx = 1.2: its support is 3h, so that h keeps about as
+many neighbours (support 3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather
+than 2.25 times as many.
 """
 
 from __future__ import annotations
@@ -41,6 +43,7 @@ VARIANTS = {v.name: v for v in [
     Variant("cfl0.4", {"cfl": 0.4}),
     Variant("molteni_cfl0.4", {"diffusion": "molteni", "cfl": 0.4}),
     Variant("h2.0_alpha0", {"h_ratio": 2.0, "alpha": 0.0}),
+    Variant("h2.5_alpha0", {"h_ratio": 2.5, "alpha": 0.0}),
 ]}
 
 
