@@ -27,6 +27,7 @@ from .io.run_directory import RunDirectory
 from .progress import ProgressDisplay
 from .report import case_listing, run_report
 from .solver import set_threads
+from .thread_policy import available_cpus
 
 EXIT_OK, EXIT_BAD_CASE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 2, 3, 130
 DEFAULT_RUNS_FOLDER = Path("runs")
@@ -51,7 +52,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", type=Path, help="output folder (default runs/CASE_NAME)")
     run.add_argument("--set", dest="overrides", action="append", default=[],
                      metavar="SECTION.KEY=VALUE", help="override a case key (repeatable)")
-    run.add_argument("--threads", type=int, help="OpenMP threads (default: OMP_NUM_THREADS)")
+    run.add_argument("--threads", type=int,
+                     help="OpenMP threads, at most one per CPU (default: OMP_NUM_THREADS, "
+                          "or one per core that other processes leave free, chosen anew "
+                          "between outputs)")
     run.add_argument("--restart", type=Path, metavar="DIR",
                      help="continue the run in DIR from its last checkpoint")
     run.add_argument("--overwrite", action="store_true",
@@ -107,15 +111,20 @@ def _say(message: str) -> None:
     print(f"pysph-f: {_one_line(message)}", file=sys.stderr)
 
 
+def _fix_threads(count: int) -> None:
+    try:
+        set_threads(count)
+    except CaseError as error:
+        raise CaseError("--threads", error.reason) from None
+
+
 def _command_run(args) -> int:
     # matplotlib (through post) is loaded only by the commands that plot
     from .post.figures import make_figures
     from .run import claim_output_folder, record_figures, restart_run, start_run
 
     if args.threads is not None:
-        if args.threads < 1:
-            raise CaseError("--threads", f"must be >= 1, got {args.threads}")
-        set_threads(args.threads)
+        _fix_threads(args.threads)
 
     def progress_for(case):
         return None if args.quiet else ProgressDisplay(case.name, case.run.t_end,
@@ -208,8 +217,10 @@ def _command_bench(args) -> int:
 
     from .bench.presets import PRESETS
 
-    if args.threads < 1:
-        raise CaseError("--threads", f"must be at least 1, got {args.threads}")
+    cpus = len(available_cpus())
+    if not 1 <= args.threads <= cpus:
+        raise CaseError("--threads", f"must be a whole number from 1 to {cpus} (the CPUs "
+                                     f"this process may use), got {args.threads}")
     known = PRESETS[args.preset].variants
     for name in args.variants or ():
         if name not in known:

@@ -7,6 +7,7 @@ loop (sort, boundary motion, rates, predictor-corrector, probes) runs in Fortran
 from __future__ import annotations
 
 import math
+import os
 import time as _time
 from dataclasses import dataclass
 
@@ -15,9 +16,10 @@ import numpy as np
 from . import _core
 from .errors import STATUS_ERRORS, CaseError
 from .motion import Motion
-from .particles import BODY, WALL, ParticleSet
+from .particles import BODY, REAL_FIELDS, WALL, ParticleSet
 from .probes import LOAD_PROBE_KINDS, Probe, ProbeSeries
 from .scheme import DIFFUSION_FORMS, KERNELS, REINIT_FORMS, Scheme
+from .thread_policy import ThreadPolicy, available_cpus
 
 
 #: the energy budget's time integrals kept by the core (run_clock_t%budget)
@@ -120,6 +122,12 @@ class Solver:
 
     def _check_particles_inside(self) -> None:
         ps = self.particles
+        for name in REAL_FIELDS:
+            values = getattr(ps, name)
+            bad = ~np.isfinite(values)
+            if bad.any():
+                raise CaseError("particles", f"{name} of particle id {ps.id[bad][0]} is "
+                                             f"{values[bad][0]}: every value must be finite")
         for axis, coord in enumerate((ps.x, ps.y)):
             if self.domain.periodic[axis]:
                 continue
@@ -179,6 +187,7 @@ class Solver:
         since_reinit = np.array(self.steps_since_reinit, dtype=np.int32)
         budget = np.array(self.budget, dtype=float)
 
+        THREADS.before_call()
         started = _time.perf_counter()
         (n_steps, dt_min, dt_max, dt_sum, timings, n_samples, status,
          failed_id) = _core.advance(
@@ -230,12 +239,26 @@ class Solver:
         return int(np.count_nonzero(self.particles.kind == BODY))
 
 
+#: fixed by OMP_NUM_THREADS or set_threads; otherwise chosen before each call of the
+#: core from the cores other processes leave free (pysph_f.thread_policy)
+THREADS = ThreadPolicy(most=int(_core.max_threads()), fixed="OMP_NUM_THREADS" in os.environ,
+                       set_core_threads=lambda n: _core.set_threads(int(n)))
+
+
 def threads() -> int:
-    """OpenMP threads the core will use."""
-    return int(_core.max_threads())
+    """The most OpenMP threads the core will use (all of them unless fewer cores are
+    free, where the count is not fixed)."""
+    return THREADS.most
 
 
-def set_threads(n: int) -> None:
-    if n < 1:
-        raise CaseError("threads", f"must be >= 1, got {n}")
-    _core.set_threads(int(n))
+def set_threads(n: int | None) -> None:
+    """Fix the core's thread count at n, at most one per CPU this process may use;
+    None: choose it before each call from the cores other processes leave free."""
+    if n is None:
+        THREADS.automatic()
+        return
+    cpus = len(available_cpus())
+    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= cpus:
+        raise CaseError("threads", f"must be a whole number from 1 to {cpus} (the CPUs this "
+                                   f"process may use), got {n!r}")
+    THREADS.fix(n)

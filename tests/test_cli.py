@@ -59,7 +59,10 @@ BAD_CASES = [
      "must be a positive"),
     ("zero checkpoint spacing", ["hydrostatic", "--set", "output.checkpoint_every=0"],
      "output.checkpoint_every", "must be >= 1"),
-    ("no threads", ["hydrostatic", "--threads", "0"], "--threads", "must be >= 1"),
+    ("no threads", ["hydrostatic", "--threads", "0"], "--threads",
+     "must be a whole number from 1"),
+    ("more threads than CPUs", ["hydrostatic", "--threads", "100000"], "--threads",
+     "the CPUs this process may use"),
     ("restart without a checkpoint", ["--restart", "empty_folder"], "empty_folder",
      "no checkpoint.h5"),
 ]

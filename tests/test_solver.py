@@ -47,12 +47,35 @@ def test_particle_leaving_domain_raises_and_keeps_last_good_state():
 
 
 def test_non_finite_state_raises():
+    """A NaN that appears in the state between two calls (set through the API) stops
+    the core's next step."""
     particles = small_block()
-    particles.rho[3] = np.nan
     solver = Solver(particles, Scheme(), dx=0.01, c0=20.0,
                     domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0))
+    solver.particles.rho[3] = np.nan
     with pytest.raises((NonFiniteStateError,)):
         solver.advance_to(0.1)
+
+
+@pytest.mark.parametrize("field", ["x", "u", "rho", "m"])
+def test_non_finite_particles_are_refused_before_running(field):
+    particles = small_block()
+    getattr(particles, field)[3] = np.nan
+    with pytest.raises(CaseError, match=f"{field} of particle id"):
+        Solver(particles, Scheme(), dx=0.01, c0=20.0,
+               domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0))
+
+
+@pytest.mark.parametrize("coordinate", [1e30, -1e30, 1e8, np.inf])
+def test_particle_set_far_outside_the_box_stops_the_core_cleanly(coordinate):
+    """A coordinate far outside the box, set through the API between two calls, once
+    overflowed the cell count and crashed the core; now the sort refuses it."""
+    solver = Solver(small_block(), Scheme(), dx=0.01, c0=20.0,
+                    domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0))
+    solver.advance_to(0.001)
+    solver.particles.x[5] = coordinate
+    with pytest.raises(ParticleLeftDomainError):
+        solver.advance_to(0.002)
 
 
 def test_merged_particles_keep_the_state_finite():
@@ -76,14 +99,19 @@ def test_particles_outside_domain_rejected_before_running():
 
 
 def test_thread_count_is_honoured():
-    before = threads()
     try:
         set_threads(1)
         assert threads() == 1
         set_threads(2)
         assert threads() == 2
     finally:
-        set_threads(before)
+        set_threads(None)
+
+
+@pytest.mark.parametrize("count", [0, -1, 100_000])
+def test_impossible_thread_counts_are_refused(count):
+    with pytest.raises(CaseError, match="threads"):
+        set_threads(count)
 
 
 def test_body_particles_follow_the_prescribed_motion():

@@ -121,6 +121,19 @@ contains
         else
             call bounding_box(x, y, lo, hi)
         end if
+        ! a particle far outside the box (or not finite) would overflow the cell count
+        if (.not. all(ieee_finite_pair(lo, hi))) then
+            status = 1
+            return
+        end if
+        do d = 1, 2
+            if (.not. cells%periodic(d)) then
+                if ((hi(d) - lo(d)) / width + 3.0_wp > real(cells%capacity, wp)) then
+                    status = 1
+                    return
+                end if
+            end if
+        end do
         do d = 1, 2
             if (cells%periodic(d)) then
                 cells%n_cells(d) = int(cells%period(d) / width)
@@ -136,8 +149,13 @@ contains
                 cells%origin(d) = lo(d) - width
             end if
         end do
+        if (real(cells%n_cells(1), wp) * real(cells%n_cells(2), wp) &
+            > real(cells%capacity, wp)) then
+            status = 1
+            return
+        end if
         n_total = cells%n_cells(1) * cells%n_cells(2)
-        if (n_total > cells%capacity .or. .not. all(ieee_finite_pair(lo, hi))) then
+        if (n_total > cells%capacity) then
             status = 1
             return
         end if
