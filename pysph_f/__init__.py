@@ -5,7 +5,7 @@ OpenMP; this package builds scenes, runs them and reads their output.
 """
 
 from .errors import (CaseError, NonFiniteStateError, ParticleLeftDomainError,
-                     SimulationError, TimeStepCollapseError)
+                     SimulationError, StopRequested, TimeStepCollapseError)
 from .motion import HarmonicMotion, Motion, TabulatedMotion
 from .particles import BODY, FLUID, WALL, ParticleSet
 from .probes import Probe, ProbeSeries
@@ -17,6 +17,7 @@ __version__ = "0.1.0"
 __all__ = [
     "BODY", "FLUID", "WALL", "CaseError", "Domain", "HarmonicMotion", "Motion",
     "NonFiniteStateError", "ParticleLeftDomainError", "ParticleSet", "Probe", "ProbeSeries",
-    "Scheme", "SimulationError", "Solver", "TabulatedMotion", "TimeStepCollapseError",
+    "Scheme", "SimulationError", "Solver", "StopRequested", "TabulatedMotion",
+    "TimeStepCollapseError",
     "set_threads", "threads", "__version__",
 ]

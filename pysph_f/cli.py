@@ -156,8 +156,10 @@ def _command_run(args) -> int:
         _say(f"{summary['case']}: FAILED: {result.failure}. The last good state "
              f"(t = {summary['t']:.6g} s) is the final snapshot in {directory.snapshots}")
     else:
-        _say(f"{summary['case']}: interrupted; continue from the last checkpoint with "
-             f"`pysph-f run --restart {directory.path}`")
+        stopped = (f" by {summary['stopped_by']} at t = {summary['t']:.6g} s, which the "
+                   f"checkpoint holds" if "stopped_by" in summary else "")
+        _say(f"{summary['case']}: interrupted{stopped}; continue from the last checkpoint "
+             f"with `pysph-f run --restart {directory.path}`")
         return EXIT_INTERRUPTED
     output = result.case.output
     if output.figures and not args.no_plot:

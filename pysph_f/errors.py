@@ -4,6 +4,8 @@ A run that fails never loses its data: the solver keeps the last good state (the
 state at the start of the failed step) and the exception says when and why.
 """
 
+import signal
+
 
 class CaseError(ValueError):
     """A case or scheme parameter is invalid; the message names the parameter."""
@@ -45,6 +47,26 @@ class ParticleLeftDomainError(SimulationError):
 class CoreInputError(SimulationError):
     cause = "the Fortran core rejected its input"
 
+
+class StopRequested(KeyboardInterrupt):
+    """A signal (SIGINT or SIGTERM) stopped the step loop between two steps; the
+    solver holds that state, whole, with its clock. A KeyboardInterrupt, so that code
+    which handles Ctrl-C handles it."""
+
+    def __init__(self, signal_number: int, time: float, step: int):
+        self.signal_number = signal_number
+        self.time = time
+        self.step = step
+        try:
+            name = signal.Signals(signal_number).name
+        except ValueError:
+            name = f"signal {signal_number}"
+        self.signal_name = name
+        super().__init__(f"stopped by {name} at t = {time:.6g} s, step {step}")
+
+
+#: the core's status when a signal stopped the step loop (sph_scheme.f90)
+STATUS_STOP_REQUESTED = 5
 
 # Fortran status codes (sph_scheme.f90) -> exception types.
 STATUS_ERRORS = {

@@ -21,10 +21,13 @@ The files of a run directory are described in :mod:`pysph_f.io.run_directory`.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime
 import math
 import os
+import signal
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +35,7 @@ from typing import Callable
 
 from . import input_files, run_files, run_size
 from .cases import Case, apply_overrides, case_from_document, parse_override
-from .errors import CaseError, SimulationError
+from .errors import CaseError, SimulationError, StopRequested
 from .io.atomic import write_text_atomically
 from .io.checkpoint import Checkpoint, write_checkpoint
 from .io.h5part import SnapshotWriter, step_count
@@ -138,10 +141,13 @@ class _Run:
             probe_values=solver.series.values, probe_names=solver.series.names, state=state))
         self.write_summary("running")
 
-    def write_summary(self, status: str, failure: SimulationError | None = None) -> dict:
+    def write_summary(self, status: str, failure: SimulationError | None = None,
+                      stopped_by: str | None = None) -> dict:
         extra = {"snapshots": self.n_snapshots, "restarts": self.restarts, "threads": threads(),
                  "scene_summary": self.case.scene.summary(),
                  **provenance()}
+        if stopped_by is not None:
+            extra["stopped_by"] = stopped_by
         if failure is not None:
             extra["failure"] = {"message": str(failure), "time": failure.time,
                                 "step": failure.step, "particle_id": failure.particle_id}
@@ -151,7 +157,14 @@ class _Run:
         return summary
 
     def advance(self) -> RunResult:
-        """Output loop from the solver's time to the case's end time."""
+        """Output loop from the solver's time to the case's end time. SIGINT or SIGTERM
+        during a call of the core stops it between two steps: that state is
+        checkpointed and the summary marked "interrupted"; during the output between
+        two calls they end the run as Ctrl-C does (the last checkpoint is kept)."""
+        with _sigterm_as_interrupt():
+            return self._advance()
+
+    def _advance(self) -> RunResult:
         solver, every = self.solver, self.case.output.checkpoint_every
         if self.progress:
             self.progress.start(solver.t, solver.step)
@@ -169,15 +182,39 @@ class _Run:
             self.snapshot({"failure": str(failure)})
             return RunResult(failure.cause, self.write_summary(failure.cause, failure),
                              self.directory, self.case, failure)
+        except StopRequested as stop:
+            # the core stopped between two steps: its state and clock are whole
+            self.checkpoint()
+            return RunResult("interrupted", self.write_summary(
+                "interrupted", stopped_by=stop.signal_name), self.directory, self.case)
         except KeyboardInterrupt:
-            # the clock may lag the particles if the interrupt ended a core call: keep
-            # the last checkpoint as the restart point and write nothing else
+            # raised in Python between two calls of the core, perhaps within an output:
+            # keep the last checkpoint as the restart point and write nothing else
             return RunResult("interrupted", self.write_summary("interrupted"), self.directory,
                              self.case)
         finally:
             if self.progress:
                 self.progress.update(solver.t, solver.step, final=True)
         return RunResult("ok", self.write_summary("ok"), self.directory, self.case)
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM raises KeyboardInterrupt in Python code for the duration (in the main
+    thread; elsewhere Python cannot set handlers), so that a terminated run ends as
+    an interrupted one rather than with its summary left at "running"."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt(signal.Signals(signum).name)
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 #: what a run writes into its folder (figures/ holds the figures listed in FIGURE_LIST)

@@ -8,13 +8,14 @@ from __future__ import annotations
 
 import math
 import os
+import threading
 import time as _time
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _core
-from .errors import STATUS_ERRORS, CaseError
+from .errors import STATUS_ERRORS, STATUS_STOP_REQUESTED, CaseError, StopRequested
 from .motion import Motion
 from .particles import BODY, REAL_FIELDS, WALL, ParticleSet
 from .probes import LOAD_PROBE_KINDS, Probe, ProbeSeries
@@ -188,24 +189,20 @@ class Solver:
         budget = np.array(self.budget, dtype=float)
 
         THREADS.before_call()
+        # signals reach Python only in the main thread, and only once the core returns:
+        # there, the core notes them and stops between two steps instead
+        stop_on_signals = threading.current_thread() is threading.main_thread()
+        if stop_on_signals:
+            _core.arm_stop_signals()
         started = _time.perf_counter()
-        (n_steps, dt_min, dt_max, dt_sum, timings, n_samples, status,
-         failed_id) = _core.advance(
-            ps.x, ps.y, ps.u, ps.v, ps.rho, ps.p, ps.m, ps.x_ref, ps.y_ref,
-            ps.normal_x, ps.normal_y, ps.kind, ps.id,
-            kernel=KERNELS[scheme.kernel], h=self.h, c0=self.c0, rho0=scheme.rho0,
-            gamma=scheme.gamma, gravity_x=self.gravity[0], gravity_y=self.gravity[1],
-            alpha=scheme.alpha, diffusion=DIFFUSION_FORMS[scheme.diffusion],
-            delta=scheme.delta, reinit=REINIT_FORMS[scheme.reinit],
-            reinit_every=scheme.reinit_every, cfl=scheme.cfl, force_cfl=scheme.force_cfl,
-            box_lo_x=self.domain.lo[0], box_lo_y=self.domain.lo[1],
-            box_hi_x=self.domain.hi[0], box_hi_y=self.domain.hi[1],
-            periodic_x=int(self.domain.periodic[0]), periodic_y=int(self.domain.periodic[1]),
-            **self.motion.core_arguments(), **self._probe_arguments,
-            probe_interval=self.probe_interval if n_probes else 1.0,
-            sample_times=sample_times, sample_values=sample_values,
-            t=t, step=step, steps_since_reinit=since_reinit,
-            next_probe_time=next_probe_time, budget=budget, t_target=float(t_end))
+        try:
+            (n_steps, dt_min, dt_max, dt_sum, timings, n_samples, status,
+             failed_id) = self._advance_in_core(ps, scheme, t, next_probe_time, step,
+                                                since_reinit, budget, sample_times,
+                                                sample_values, n_probes, t_end)
+        finally:
+            if stop_on_signals:
+                _core.disarm_stop_signals()
         elapsed = _time.perf_counter() - started
 
         self.t = float(t)
@@ -228,11 +225,33 @@ class Solver:
             stats.dt_min = min(stats.dt_min, float(dt_min))
             stats.dt_max = max(stats.dt_max, float(dt_max))
             stats.dt_sum += float(dt_sum)
+        if status == STATUS_STOP_REQUESTED:
+            raise StopRequested(int(failed_id), self.t, self.step)
         if status != 0:
             error = STATUS_ERRORS.get(int(status))
             if error is None:
                 raise RuntimeError(f"unknown core status {status}")
             raise error(self.t, self.step, int(failed_id))
+
+    def _advance_in_core(self, ps, scheme, t, next_probe_time, step, since_reinit, budget,
+                         sample_times, sample_values, n_probes, t_end):
+        """One call of the core's step loop, on the solver's arrays (updated in place)."""
+        return _core.advance(
+            ps.x, ps.y, ps.u, ps.v, ps.rho, ps.p, ps.m, ps.x_ref, ps.y_ref,
+            ps.normal_x, ps.normal_y, ps.kind, ps.id,
+            kernel=KERNELS[scheme.kernel], h=self.h, c0=self.c0, rho0=scheme.rho0,
+            gamma=scheme.gamma, gravity_x=self.gravity[0], gravity_y=self.gravity[1],
+            alpha=scheme.alpha, diffusion=DIFFUSION_FORMS[scheme.diffusion],
+            delta=scheme.delta, reinit=REINIT_FORMS[scheme.reinit],
+            reinit_every=scheme.reinit_every, cfl=scheme.cfl, force_cfl=scheme.force_cfl,
+            box_lo_x=self.domain.lo[0], box_lo_y=self.domain.lo[1],
+            box_hi_x=self.domain.hi[0], box_hi_y=self.domain.hi[1],
+            periodic_x=int(self.domain.periodic[0]), periodic_y=int(self.domain.periodic[1]),
+            **self.motion.core_arguments(), **self._probe_arguments,
+            probe_interval=self.probe_interval if n_probes else 1.0,
+            sample_times=sample_times, sample_values=sample_values,
+            t=t, step=step, steps_since_reinit=since_reinit,
+            next_probe_time=next_probe_time, budget=budget, t_target=float(t_end))
 
     @property
     def n_body(self) -> int:

@@ -217,6 +217,21 @@ subroutine max_threads(n_threads)
     !$ n_threads = omp_get_max_threads()
 end subroutine max_threads
 
+! While armed, SIGINT and SIGTERM only ask the step loop to stop between two steps
+! (status 5, the signal's number as failed_id); disarming restores the handlers
+! that were there (Python's).
+subroutine arm_stop_signals()
+    use sph_stop_signal, only: start_noting_signals
+    implicit none
+    call start_noting_signals()
+end subroutine arm_stop_signals
+
+subroutine disarm_stop_signals()
+    use sph_stop_signal, only: stop_noting_signals
+    implicit none
+    call stop_noting_signals()
+end subroutine disarm_stop_signals
+
 subroutine set_threads(n_threads)
     use, intrinsic :: iso_c_binding, only: c_int
     !$ use omp_lib, only: omp_set_num_threads

@@ -6,7 +6,7 @@
 module sph_integrator
     use sph_kinds, only: wp
     use sph_scheme, only: scheme_t, REINIT_OFF, STATUS_OK, STATUS_NON_FINITE, &
-                          STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN
+                          STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_STOP_REQUESTED
     use sph_particles, only: particle_state_t, permute_state, index_particle_kinds, &
                              KIND_FLUID, KIND_WALL
     use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic, merge_boxes, &
@@ -16,6 +16,7 @@ module sph_integrator
     use sph_density_filter, only: filter_density
     use sph_probes, only: probe_set_t, sample_probes, probes_track_energy
     use sph_loads, only: fluid_load
+    use sph_stop_signal, only: stop_signal_noted
     !$ use omp_lib, only: omp_get_wtime
     implicit none
     private
@@ -140,6 +141,13 @@ contains
                                 report%binning_seconds, report%sort_seconds)
             if (sort_status /= 0) then
                 report%status = STATUS_LEFT_DOMAIN
+                return
+            end if
+            if (stop_signal_noted() /= 0) then
+                ! between steps: the state is whole, its pressure refreshed as at the end
+                call refresh_pressure(state, cells, scheme)
+                report%status = STATUS_STOP_REQUESTED
+                report%failed_id = stop_signal_noted()
                 return
             end if
             if (scheme%reinit /= REINIT_OFF .and. &

@@ -10,7 +10,7 @@ module sph_scheme
     public :: DIFFUSION_OFF, DIFFUSION_MOLTENI, DIFFUSION_ANTUONO
     public :: REINIT_OFF, REINIT_SHEPARD, REINIT_MLS
     public :: STATUS_OK, STATUS_NON_FINITE, STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN
-    public :: STATUS_INVALID_INPUT
+    public :: STATUS_INVALID_INPUT, STATUS_STOP_REQUESTED
 
     integer, parameter :: DIFFUSION_OFF = 0
     integer, parameter :: DIFFUSION_MOLTENI = 1      ! Molteni & Colagrossi 2009
@@ -25,6 +25,8 @@ module sph_scheme
     integer, parameter :: STATUS_DT_COLLAPSE = 2
     integer, parameter :: STATUS_LEFT_DOMAIN = 3
     integer, parameter :: STATUS_INVALID_INPUT = 4
+    ! a signal asked the loop to stop (failed_id holds its number); the state is whole
+    integer, parameter :: STATUS_STOP_REQUESTED = 5
 
     type :: scheme_t
         integer :: kernel = KERNEL_WENDLAND_C2

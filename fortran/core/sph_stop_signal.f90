@@ -1,0 +1,59 @@
+!> A stop asked for by a signal (SIGINT, SIGTERM) while the step loop runs.
+!>
+!> Python acts on a signal only when the core returns, which may be a whole output
+!> interval later. While armed, the two signals only note their number here; the
+!> step loop looks at it between steps and returns with STATUS_STOP_REQUESTED, its
+!> state whole, so that the caller can save it. Disarming puts back the handlers
+!> that were there before (Python's).
+module sph_stop_signal
+    use, intrinsic :: iso_c_binding, only: c_int, c_funptr, c_funloc
+    implicit none
+    private
+    public :: start_noting_signals, stop_noting_signals, stop_signal_noted
+
+    ! the POSIX numbers (the same on Linux and macOS)
+    integer(c_int), parameter :: SIGINT = 2, SIGTERM = 15
+
+    integer(c_int), volatile, save :: noted = 0
+    type(c_funptr), save :: previous_int, previous_term
+    logical, save :: armed = .false.
+
+    interface
+        function c_signal(signum, handler) bind(C, name="signal") result(previous)
+            import :: c_int, c_funptr
+            integer(c_int), value :: signum
+            type(c_funptr), value :: handler
+            type(c_funptr) :: previous
+        end function c_signal
+    end interface
+
+contains
+
+    subroutine note_signal(signum) bind(C)
+        integer(c_int), value :: signum
+        noted = signum
+    end subroutine note_signal
+
+    subroutine start_noting_signals()
+        if (armed) return
+        noted = 0
+        previous_int = c_signal(SIGINT, c_funloc(note_signal))
+        previous_term = c_signal(SIGTERM, c_funloc(note_signal))
+        armed = .true.
+    end subroutine start_noting_signals
+
+    subroutine stop_noting_signals()
+        type(c_funptr) :: ignored
+        if (.not. armed) return
+        ignored = c_signal(SIGINT, previous_int)
+        ignored = c_signal(SIGTERM, previous_term)
+        armed = .false.
+        noted = 0
+    end subroutine stop_noting_signals
+
+    !> The signal noted since arming (0: none).
+    integer function stop_signal_noted()
+        stop_signal_noted = noted
+    end function stop_signal_noted
+
+end module sph_stop_signal
