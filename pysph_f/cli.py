@@ -152,6 +152,11 @@ def _command_run(args) -> int:
     if result.status == "ok":
         _say(f"{summary['case']}: done, t = {summary['t']:.6g} s, {summary['steps']:,} steps "
              f"in {summary['wall_s']:.1f} s; output in {directory.path}")
+    elif result.output_error is not None:
+        _say(f"{summary.get('case', result.case.name)}: output failed: {result.output_error}. "
+             f"The outputs before it are whole; once it is mended, continue from the last "
+             f"checkpoint with `pysph-f run --restart {directory.path}`")
+        return EXIT_FAILED
     elif result.failure is not None:
         _say(f"{summary['case']}: FAILED: {result.failure}. The last good state "
              f"(t = {summary['t']:.6g} s) is the final snapshot in {directory.snapshots}")

@@ -48,6 +48,17 @@ class CoreInputError(SimulationError):
     cause = "the Fortran core rejected its input"
 
 
+class OutputError(RuntimeError):
+    """The run could not write its output (a full disk, a file system error). The
+    outputs written before stay whole; the run continues with --restart from its
+    last checkpoint once the cause is mended."""
+
+    def __init__(self, path, reason: str):
+        self.path = str(path)
+        self.reason = reason
+        super().__init__(f"{path}: {reason}")
+
+
 class StopRequested(KeyboardInterrupt):
     """A signal (SIGINT or SIGTERM) stopped the step loop between two steps; the
     solver holds that state, whole, with its clock. A KeyboardInterrupt, so that code

@@ -35,7 +35,7 @@ from typing import Callable
 
 from . import input_files, run_files, run_size
 from .cases import Case, apply_overrides, case_from_document, parse_override
-from .errors import CaseError, SimulationError, StopRequested
+from .errors import CaseError, OutputError, SimulationError, StopRequested
 from .io.atomic import write_text_atomically
 from .io.checkpoint import Checkpoint, write_checkpoint
 from .io.h5part import SnapshotWriter, step_count
@@ -56,13 +56,15 @@ RESTART_KEYS = ("run.t_end",)
 
 @dataclass
 class RunResult:
-    """``status`` is "ok", "interrupted" or the failure cause; ``failure`` the error."""
+    """``status`` is "ok", "interrupted", "output failed" or the failure cause;
+    ``failure`` the simulation's error, ``output_error`` the output's."""
 
     status: str
     summary: dict
     directory: RunDirectory
     case: Case
     failure: SimulationError | None = None
+    output_error: OutputError | None = None
 
     @property
     def ok(self) -> bool:
@@ -122,32 +124,49 @@ class _Run:
     def wall_seconds(self) -> float:
         return self.wall_before + time.perf_counter() - self.started
 
+    def ensure_room(self, checkpoint: bool) -> None:
+        """Refuse the next output (OutputError) before any of it is written when the
+        disk cannot hold it: an HDF5 file that a write failed in cannot be trusted."""
+        solver = self.solver
+        needed = run_size.output_bytes(len(solver.particles), solver.series.values.size,
+                                       self.case.output.fields, checkpoint)
+        free = run_size.free_disk(self.directory.path)
+        if needed > free:
+            raise OutputError(self.directory.path,
+                              f"the disk is full: {free / 1e6:.3g} MB free, the output at "
+                              f"t = {solver.t:.6g} s needs about {needed / 1e6:.3g} MB")
+
     def snapshot(self, attributes: dict | None = None) -> None:
         solver = self.solver
-        # the core returns the pressure of the state it returns, walls included
-        self.writer.write_step(solver.particles, solver.t, solver.step, attributes)
-        self.n_snapshots += 1
-        self.writer.write_probes(solver.series)
-        write_probe_csv(self.directory.probe_csv, solver.series)
-        self.xdmf.update()
+        with _output_faults(self.directory.snapshots):
+            # the core returns the pressure of the state it returns, walls included
+            self.writer.write_step(solver.particles, solver.t, solver.step, attributes)
+            self.n_snapshots += 1
+            self.writer.write_probes(solver.series)
+            write_probe_csv(self.directory.probe_csv, solver.series)
+            self.xdmf.update()
 
     def checkpoint(self) -> None:
         solver = self.solver
         state = {"case": self.case.resolved(), "schedule": dataclasses.asdict(self.schedule),
                  "n_snapshots": self.n_snapshots, "restarts": self.restarts,
                  "wall_s": self.wall_seconds, "stats": dataclasses.asdict(solver.stats)}
-        write_checkpoint(self.directory.checkpoint, Checkpoint(
-            particles=solver.particles, clock=solver.clock(), probe_times=solver.series.times,
-            probe_values=solver.series.values, probe_names=solver.series.names, state=state))
-        self.write_summary("running")
+        with _output_faults(self.directory.checkpoint):
+            write_checkpoint(self.directory.checkpoint, Checkpoint(
+                particles=solver.particles, clock=solver.clock(),
+                probe_times=solver.series.times, probe_values=solver.series.values,
+                probe_names=solver.series.names, state=state))
+            self.write_summary("running")
 
     def write_summary(self, status: str, failure: SimulationError | None = None,
-                      stopped_by: str | None = None) -> dict:
+                      stopped_by: str | None = None, output_error: str | None = None) -> dict:
         extra = {"snapshots": self.n_snapshots, "restarts": self.restarts, "threads": threads(),
                  "scene_summary": self.case.scene.summary(),
                  **provenance()}
         if stopped_by is not None:
             extra["stopped_by"] = stopped_by
+        if output_error is not None:
+            extra["output_error"] = output_error
         if failure is not None:
             extra["failure"] = {"message": str(failure), "time": failure.time,
                                 "step": failure.step, "particle_id": failure.particle_id}
@@ -171,9 +190,11 @@ class _Run:
         try:
             while solver.t < self.case.run.t_end:
                 solver.advance_to(self.schedule.next_time(solver.t))
-                self.snapshot()
                 # output k (k = 0 at the start) is a checkpoint when k is a multiple
-                if (self.n_snapshots - 1) % every == 0 or solver.t >= self.case.run.t_end:
+                due = self.n_snapshots % every == 0 or solver.t >= self.case.run.t_end
+                self.ensure_room(due)
+                self.snapshot()
+                if due:
                     self.checkpoint()
                 if self.progress:
                     self.progress.update(solver.t, solver.step)
@@ -182,6 +203,14 @@ class _Run:
             self.snapshot({"failure": str(failure)})
             return RunResult(failure.cause, self.write_summary(failure.cause, failure),
                              self.directory, self.case, failure)
+        except OutputError as fault:
+            # what was written before stays; the last checkpoint is the restart point
+            try:
+                summary = self.write_summary("output failed", output_error=str(fault))
+            except OSError:
+                summary = {"status": "output failed", "t": solver.t}
+            return RunResult("output failed", summary, self.directory, self.case,
+                             output_error=fault)
         except StopRequested as stop:
             # the core stopped between two steps: its state and clock are whole
             self.checkpoint()
@@ -196,6 +225,19 @@ class _Run:
             if self.progress:
                 self.progress.update(solver.t, solver.step, final=True)
         return RunResult("ok", self.write_summary("ok"), self.directory, self.case)
+
+
+@contextlib.contextmanager
+def _output_faults(path):
+    """A failed write (no space, a file-system error; h5py reports some as
+    RuntimeError) becomes one OutputError naming the file."""
+    try:
+        yield
+    except OutputError:
+        raise
+    except (OSError, RuntimeError) as error:
+        raise OutputError(path, f"could not be written: {input_files.first_line(error)}") \
+            from None
 
 
 @contextlib.contextmanager

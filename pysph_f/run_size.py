@@ -145,9 +145,7 @@ def estimate_scene(scene, t_end: float, probe_interval: float | None = None,
     particle_memory = particles * BYTES_PER_PARTICLE + cells * BYTES_PER_CELL
     probe_memory = values * (buffer * BYTES_PER_PROBE_VALUE_BUFFER
                              + samples * BYTES_PER_PROBE_VALUE_SERIES)
-    per_particle = sum(FIELD_BYTES.get(name, 8) for name in fields) + 16 \
-        + (16 if {"u", "v"} <= set(fields) else 0)
-    snapshot_disk = snapshots * (particles * per_particle + BYTES_PER_SNAPSHOT)
+    snapshot_disk = snapshots * snapshot_bytes(particles, fields)
     probe_disk = values * samples * BYTES_PER_PROBE_VALUE_DISK
     disk = snapshot_disk + probe_disk + particles * CHECKPOINT_BYTES_PER_PARTICLE \
         + FIXED_DISK_BYTES
@@ -157,6 +155,23 @@ def estimate_scene(scene, t_end: float, probe_interval: float | None = None,
                    particle_memory_bytes=_finite(particle_memory),
                    probe_memory_bytes=_finite(probe_memory), disk_bytes=_finite(disk),
                    snapshot_disk_bytes=_finite(snapshot_disk), probe_disk_bytes=_finite(probe_disk))
+
+
+def snapshot_bytes(particles: float, fields=tuple(FIELD_BYTES)) -> float:
+    """Bytes one snapshot of ``particles`` particles adds to the snapshot file."""
+    per_particle = sum(FIELD_BYTES.get(name, 8) for name in fields) + 16 \
+        + (16 if {"u", "v"} <= set(fields) else 0)
+    return particles * per_particle + BYTES_PER_SNAPSHOT
+
+
+def output_bytes(particles: int, probe_values: int, fields=tuple(FIELD_BYTES),
+                 checkpoint: bool = True) -> float:
+    """Bytes the next output may need on disk: a snapshot, the probe series so far
+    rewritten (HDF5 and CSV), and a checkpoint written beside the old one."""
+    needed = snapshot_bytes(particles, fields) + 2 * probe_values * BYTES_PER_PROBE_VALUE_DISK
+    if checkpoint:
+        needed += particles * CHECKPOINT_BYTES_PER_PARTICLE
+    return needed + FIXED_DISK_BYTES
 
 
 def estimate_run(case, t_start: float = 0.0) -> RunSize:
