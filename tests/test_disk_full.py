@@ -4,7 +4,6 @@ before it stay whole, and --restart continues once there is room. Before, the wr
 failed half-way: tracebacks, a segfault and a snapshot file HDF5 could not open."""
 
 import numpy as np
-import pytest
 
 from pysph_f import run_size
 from pysph_f.cases import load_case
