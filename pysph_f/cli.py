@@ -6,6 +6,7 @@
     pysph-f plot DIR [--animation]
     pysph-f info DIR
     pysph-f bench [--quick | --full] [--measure NAME] [--variant NAME] [--out DIR] [--threads N]
+    pysph-f stress [--quick] [--only NAME ...] [--out DIR]
 
 Exit status: 0 done; 2 a bad case or command line (one line on stderr naming the key
 and the reason, before anything runs); 3 the simulation failed (the last good state
@@ -27,6 +28,7 @@ from .io.run_directory import RunDirectory
 from .progress import ProgressDisplay
 from .report import case_listing, run_report
 from .solver import set_threads
+from .stress import all_names as stress_cases
 from .thread_policy import available_cpus
 
 EXIT_OK, EXIT_BAD_CASE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 2, 3, 130
@@ -92,6 +94,15 @@ def _parser() -> argparse.ArgumentParser:
                        help="output folder (default runs/bench)")
     bench.add_argument("--threads", type=int, default=1,
                        help="OpenMP threads per run (default 1)")
+
+    stress = commands.add_parser("stress", help="the stress suite: runs that push the scheme "
+                                                "where it may fail, each against its criterion")
+    stress.add_argument("--quick", action="store_true",
+                        help="every case small and short (about a minute)")
+    stress.add_argument("--only", nargs="+", choices=stress_cases(), metavar="NAME",
+                        help=f"only these cases ({', '.join(stress_cases())})")
+    stress.add_argument("--out", type=Path, default=Path("runs/stress"),
+                        help="output folder (default runs/stress)")
     return parser
 
 
@@ -219,6 +230,17 @@ def _command_info(args) -> int:
     return EXIT_OK
 
 
+def _command_stress(args) -> int:
+    from .stress import run_stress
+
+    results = run_stress(args.out, quick=args.quick, only=args.only)
+    failed = [result.case for result in results if not result.passed]
+    _say(f"stress: {len(results) - len(failed)} of {len(results)} cases pass"
+         + (f"; failing: {', '.join(failed)}" if failed else "")
+         + f"; report in {args.out / 'report.txt'}")
+    return EXIT_FAILED if failed else EXIT_OK
+
+
 def _command_bench(args) -> int:
     from .bench.sweep import run_preset
 
@@ -252,6 +274,8 @@ def main(argv: list[str] | None = None) -> int:
             return _command_info(args)
         elif args.command == "bench":
             return _command_bench(args)
+        elif args.command == "stress":
+            return _command_stress(args)
         return EXIT_OK
     except CaseError as error:
         _say(f"error: {error}")

@@ -1,0 +1,45 @@
+"""The stress suite (pysph_f.stress). The quick versions run here: each case reports
+its criterion and measurement, the report and CSV are written, and the cases that must
+hold even small and short do. The full suite, ``pysph-f stress``, is marked slow."""
+
+import csv
+
+import pytest
+
+from pysph_f import stress
+from pysph_f.cli import main
+
+
+def test_quick_suite_writes_its_report(tmp_path):
+    results = stress.run_stress(tmp_path, quick=True, echo=lambda line: None)
+    assert [result.case for result in results] == stress.all_names()
+    rows = list(csv.DictReader(open(tmp_path / "stress.csv", encoding="utf-8")))
+    assert [row["case"] for row in rows] == stress.all_names()
+    report = (tmp_path / "report.txt").read_text()
+    for result in results:
+        assert result.criterion and result.measured
+        assert f"{result.case}: {'PASS' if result.passed else 'FAIL'}" in report
+    passed = {result.case: result.passed for result in results}
+    # still water stays still, and no CFL up to 0.4 blows up or writes NaN, even small
+    assert passed["long_hydrostatic"] and passed["cfl_sweep"]
+
+
+def test_cfl_sweep_names_the_largest_stable_value():
+    result = stress.cfl_sweep(quick=True)
+    assert "largest stable CFL: antuono" in result.measured
+    assert "NON-FINITE" not in result.measured
+
+
+def test_unknown_stress_case_is_one_line(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["stress", "--only", "no_such_case"])
+    assert exit_.value.code == 2
+    assert "no_such_case" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_full_stress_suite(tmp_path):
+    """`pysph-f stress`: every case meets its criterion (pysph_f/stress.py states each)."""
+    results = stress.run_stress(tmp_path, echo=print)
+    failed = [f"{result.case}: {result.measured}" for result in results if not result.passed]
+    assert not failed, failed
