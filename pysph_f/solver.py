@@ -7,6 +7,7 @@ loop (sort, boundary motion, rates, predictor-corrector, probes) runs in Fortran
 from __future__ import annotations
 
 import math
+import numbers
 import os
 import threading
 import time as _time
@@ -117,11 +118,11 @@ class Solver:
         # work of the wall condition (pysph_f.probes.Probe.dissipation)
         self.budget = np.zeros(BUDGET_TERMS)
         self.stats = StepStats()
-        self._check_particles_inside()
+        self._check_particle_state()
         self._check_load_probes()
         self._probe_arguments = self.series.core_arguments()
 
-    def _check_particles_inside(self) -> None:
+    def _check_particle_state(self) -> None:
         ps = self.particles
         for name in REAL_FIELDS:
             values = getattr(ps, name)
@@ -277,7 +278,7 @@ def set_threads(n: int | None) -> None:
         THREADS.automatic()
         return
     cpus = len(available_cpus())
-    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= cpus:
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or not 1 <= n <= cpus:
         raise CaseError("threads", f"must be a whole number from 1 to {cpus} (the CPUs this "
                                    f"process may use), got {n!r}")
-    THREADS.fix(n)
+    THREADS.fix(int(n))

@@ -12,12 +12,13 @@ Built so far:
 - ``cfl_sweep``: the dam break at CFL 0.1 to the validated bound 0.5, with and without
   density diffusion: the largest stable CFL of each, and every unstable run stopped by
   a typed error with a finite last state (never NaN).
+- ``cfl_sweep_sloshing``: the same on the source paper's violent sloshing case.
 - ``unstable_on_purpose``: the dam break stripped of its stabilising terms at the
   largest steps the scheme accepts, run as ``pysph-f run`` runs it: the error's message
   and the last good state it saved.
 
 Not yet built (issue 11): the violent impact at c0 = 10 and 20 sqrt(gH), the rotating
-square patch, the resolution ladder of the built-in cases, the CFL sweep on sloshing.
+square patch, the resolution ladder of the built-in cases.
 
 ``--quick`` runs each case small and short (a minute in all), for the tests.
 """
@@ -152,35 +153,61 @@ def perturbed_start(amplitude: float, quick: bool) -> StressResult:
         solver.stats.wall_seconds)
 
 
-def cfl_sweep(quick: bool) -> StressResult:
-    resolution, t_end_star = (10, 2.0) if quick else (20, 8.0)
-    values = CFL_VALUES[::2] if quick else CFL_VALUES
+def _sweep(name: str, describe: str, scene_with, t_end: float, values) -> StressResult:
+    """Run ``scene_with(cfl, diffusion)`` to ``t_end`` for every CFL in ``values``, with
+    Antuono diffusion and without."""
     rows, clean, started = [], True, time.perf_counter()
     largest = {}
     for diffusion in ("antuono", "off"):
         for cfl in values:
-            scene = DamBreak(resolution=resolution, t_end_star=t_end_star)
-            scene = dataclasses.replace(scene, scheme=scene.scheme.replace(
-                cfl=cfl, diffusion=diffusion))
-            solver = scene.solver()
+            solver = scene_with(cfl, diffusion).solver()
             try:
-                solver.advance_to(scene.default_t_end)
+                solver.advance_to(t_end)
                 outcome = "stable"
                 largest[diffusion] = max(largest.get(diffusion, 0.0), cfl)
             except SimulationError as error:
-                finite = all(np.all(np.isfinite(getattr(solver.particles, name)))
-                             for name in ("x", "y", "u", "v", "rho", "p"))
+                finite = all(np.all(np.isfinite(getattr(solver.particles, field)))
+                             for field in ("x", "y", "u", "v", "rho", "p"))
                 clean &= finite
                 outcome = f"stopped: {error.cause}{'' if finite else ' (NON-FINITE STATE)'}"
             rows.append(f"{diffusion} CFL {cfl:g}: {outcome}")
     summary = ", ".join(f"{form} {largest.get(form, 'none')}" for form in ("antuono", "off"))
     return StressResult(
-        "cfl_sweep",
-        f"dam break, H/dx = {resolution}, to t* = {t_end_star:g}, CFL "
-        f"{', '.join(f'{v:g}' for v in values)} with Antuono diffusion and without: every "
-        f"run stable or stopped by a typed error with a finite last state",
-        bool(clean), f"largest stable CFL: {summary}; " + "; ".join(rows),
+        name, f"{describe}, CFL {', '.join(f'{v:g}' for v in values)} with Antuono diffusion "
+              f"and without: every run stable or stopped by a typed error with a finite last "
+              f"state", bool(clean), f"largest stable CFL: {summary}; " + "; ".join(rows),
         time.perf_counter() - started)
+
+
+def cfl_sweep(quick: bool) -> StressResult:
+    resolution, t_end_star = (10, 2.0) if quick else (20, 8.0)
+    base = DamBreak(resolution=resolution, t_end_star=t_end_star)
+
+    def scene_with(cfl, diffusion):
+        return dataclasses.replace(base, scheme=base.scheme.replace(cfl=cfl,
+                                                                    diffusion=diffusion))
+
+    return _sweep("cfl_sweep", f"dam break, H/dx = {resolution}, to t* = {t_end_star:g}",
+                  scene_with, base.default_t_end, CFL_VALUES[::2] if quick else CFL_VALUES)
+
+
+def cfl_sweep_sloshing(quick: bool) -> StressResult:
+    """The source paper's violent sloshing case with its own scheme (h/dx = 2,
+    alpha = 0.01), the still water settled first."""
+    from .cases import load_case
+
+    resolution, periods = (24, 1.0) if quick else (50, 3.0)
+    base = load_case("sloshing", [f"scene.resolution={resolution}",
+                                  f"scene.t_end_periods={periods}"]).scene
+
+    def scene_with(cfl, diffusion):
+        return dataclasses.replace(base, scheme=base.scheme.replace(cfl=cfl,
+                                                                    diffusion=diffusion))
+
+    return _sweep("cfl_sweep_sloshing",
+                  f"violent sloshing (A = 0.05 L, T = 0.945 T1), L/dx = {resolution}, "
+                  f"{periods:g} periods", scene_with, base.default_t_end,
+                  CFL_VALUES[::2] if quick else CFL_VALUES)
 
 
 #: a scheme left without its stabilising terms, at the largest steps it accepts
@@ -224,6 +251,7 @@ CASES = {
     "perturbed_start_0.1": lambda quick: perturbed_start(0.1, quick),
     "perturbed_start_0.2": lambda quick: perturbed_start(0.2, quick),
     "cfl_sweep": cfl_sweep,
+    "cfl_sweep_sloshing": cfl_sweep_sloshing,
     "unstable_on_purpose": unstable_on_purpose,
 }
 #: the cases that write run folders of their own under the stress folder
