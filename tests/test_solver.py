@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from pysph_f import (BODY, FLUID, WALL, CaseError, Domain, HarmonicMotion, NonFiniteStateError,
-                     ParticleLeftDomainError, ParticleSet, Scheme, Solver, set_threads, threads)
+                     ParticleLeftDomainError, ParticleSet, Probe, Scheme, Solver, set_threads,
+                     threads)
 from pysph_f.lattice import block
 
 
@@ -169,3 +170,17 @@ def test_fixed_walls_never_move():
     wall = after.kind == WALL
     np.testing.assert_array_equal(after.x[wall], walls_before.x[wall])
     np.testing.assert_array_equal(after.u[wall], 0.0)
+
+
+def test_probe_interval_below_the_clock_resolution_is_refused_not_a_hang():
+    """At t = 1e6 s an interval of 5e-11 s is below half the spacing of double
+    precision times (1.2e-10 s): adding it never moves the next sample time, and the
+    core's step loop never ended. The core refuses it instead."""
+    from pysph_f.errors import CoreInputError
+
+    solver = Solver(small_block(), Scheme(), dx=0.01, c0=20.0,
+                    domain=Domain((-0.05, -0.05), (0.2, 0.2)), gravity=(0.0, 0.0),
+                    probes=[Probe.energies()[0]], probe_interval=5e-11)
+    solver.t = solver.next_probe_time = 1e6
+    with pytest.raises(CoreInputError):
+        solver.advance_to(1e6 + 1e-7)

@@ -81,7 +81,11 @@ subroutine advance(n, x, y, u, v, rho, p, m, x_ref, y_ref, normal_x, normal_y, k
     if (rho0 <= 0 .or. gamma <= 1 .or. alpha < 0 .or. delta < 0) return
     if (any(kind < KIND_FLUID .or. kind > KIND_BODY)) return
     if (n_probes > n_probe_slots .or. n_probes < 0) return
-    if (n_probes > 0 .and. probe_interval <= 0) return
+    ! an interval below the spacing of the times it is added to would never advance the
+    ! next sample time (also refuses NaN)
+    if (n_probes > 0 .and. .not. (probe_interval > 4 * spacing(max(abs(t_target), &
+                                                                    abs(t), 1.0_c_double)))) &
+        return
     if (n_probes > 0) then
         if (.not. all(probe_kind_is_valid(probe_kind(1:n_probes)))) return
     end if

@@ -167,6 +167,11 @@ contains
             if (probes_due) then
                 started = wall_clock()
                 call sample_probes(probes, state, cells, scheme, motion, clock%t, clock%budget)
+                ! skip every sample time this step passed over at once (one, unless the
+                ! probe interval is shorter than the step); the loop only mends rounding
+                if (clock%next_probe_time <= clock%t) &
+                    clock%next_probe_time = clock%next_probe_time + probes%interval &
+                        * (aint((clock%t - clock%next_probe_time) / probes%interval) + 1.0_wp)
                 do while (clock%next_probe_time <= clock%t)
                     clock%next_probe_time = clock%next_probe_time + probes%interval
                 end do

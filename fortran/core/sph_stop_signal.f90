@@ -3,10 +3,11 @@
 !> Python acts on a signal only when the core returns, which may be a whole output
 !> interval later. While armed, the two signals only note their number here; the
 !> step loop looks at it between steps and returns with STATUS_STOP_REQUESTED, its
-!> state whole, so that the caller can save it. Disarming puts back the handlers
+!> state whole, so that the caller can save it. A second signal before the loop has
+!> stopped ends the process as the signal would. Disarming puts back the handlers
 !> that were there before (Python's).
 module sph_stop_signal
-    use, intrinsic :: iso_c_binding, only: c_int, c_funptr, c_funloc
+    use, intrinsic :: iso_c_binding, only: c_int, c_funptr, c_funloc, c_null_funptr
     implicit none
     private
     public :: start_noting_signals, stop_noting_signals, stop_signal_noted
@@ -25,12 +26,27 @@ module sph_stop_signal
             type(c_funptr), value :: handler
             type(c_funptr) :: previous
         end function c_signal
+
+        function c_raise(signum) bind(C, name="raise") result(status)
+            import :: c_int
+            integer(c_int), value :: signum
+            integer(c_int) :: status
+        end function c_raise
     end interface
 
 contains
 
+    !> The first signal is noted; a second one, when the loop has not stopped since
+    !> (a step that never ends), gets the signal's default action: Ctrl-C twice kills.
     subroutine note_signal(signum) bind(C)
         integer(c_int), value :: signum
+        type(c_funptr) :: ignored
+        integer(c_int) :: raised
+        if (noted /= 0) then
+            ignored = c_signal(signum, c_null_funptr)      ! SIG_DFL
+            raised = c_raise(signum)
+            return
+        end if
         noted = signum
     end subroutine note_signal
 
