@@ -34,7 +34,6 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SimulationError
-from .particles import FLUID
 from .scenes import DamBreak, HydrostaticTank
 
 #: kinetic energy of still water over M g H that counts as bounded: an RMS speed of
@@ -56,7 +55,7 @@ class StressResult:
 
 
 def _kinetic(particles) -> float:
-    fluid = particles.kind == FLUID
+    fluid = particles.fluid
     return float(0.5 * np.sum(particles.m[fluid] * (particles.u[fluid] ** 2
                                                     + particles.v[fluid] ** 2)))
 
@@ -64,7 +63,7 @@ def _kinetic(particles) -> float:
 def _voids(tank: HydrostaticTank, particles) -> int:
     """Empty 2 dx x 2 dx cells in the bulk (2 dx and more from the walls, the bed and
     the surface): each would hold four particles."""
-    fluid = particles.kind == FLUID
+    fluid = particles.fluid
     x, y = particles.x[fluid], particles.y[fluid]
     size = 2.0 * tank.dx
     top = tank.mean_surface_level(particles) - size
@@ -78,12 +77,7 @@ def _voids(tank: HydrostaticTank, particles) -> int:
 
 def _surface_flatness(tank: HydrostaticTank, particles) -> float:
     """Largest distance of a column's highest fluid particle from their median [dx]."""
-    fluid = particles.kind == FLUID
-    x, y = particles.x[fluid], particles.y[fluid]
-    column = np.floor(x / tank.dx).astype(int)
-    tops = np.full(column.max() + 1, -np.inf)
-    np.maximum.at(tops, column, y)
-    tops = tops[np.isfinite(tops)]
+    tops = tank.surface_tops(particles)
     return float(np.max(np.abs(tops - np.median(tops))) / tank.dx)
 
 
@@ -91,7 +85,7 @@ def long_hydrostatic(quick: bool) -> StressResult:
     t_end_star = 20.0 if quick else 200.0
     tank = HydrostaticTank(resolution=10 if quick else 20, t_end_star=t_end_star)
     solver = tank.solver(probe_interval=tank.time_scale)
-    mass = float(np.sum(solver.particles.m[solver.particles.kind == FLUID]))
+    mass = float(np.sum(solver.particles.m[solver.particles.fluid]))
     scale = mass * tank.gravity * tank.depth
     samples, worst = [], {"in_walls": 0, "voids": 0, "flatness": 0.0}
     for k in range(1, 41):
@@ -122,7 +116,7 @@ def perturbed_start(amplitude: float, quick: bool) -> StressResult:
     t_end_star = 5.0 if quick else 20.0
     tank = HydrostaticTank(resolution=10 if quick else 20, t_end_star=t_end_star)
     particles = tank.particles()
-    fluid = particles.kind == FLUID
+    fluid = particles.fluid
     random = np.random.default_rng(20261216)
     shift = random.uniform(-amplitude, amplitude, size=(2, int(fluid.sum()))) * tank.dx
     # keep half a spacing from the walls and the bed
@@ -153,16 +147,18 @@ def perturbed_start(amplitude: float, quick: bool) -> StressResult:
         solver.stats.wall_seconds)
 
 
-def _sweep(name: str, describe: str, scene_with, t_end: float, values) -> StressResult:
-    """Run ``scene_with(cfl, diffusion)`` to ``t_end`` for every CFL in ``values``, with
-    Antuono diffusion and without."""
+def _sweep(name: str, describe: str, base, values) -> StressResult:
+    """Run the scene ``base`` to its end for every CFL in ``values``, with Antuono
+    diffusion and without."""
     rows, clean, started = [], True, time.perf_counter()
     largest = {}
     for diffusion in ("antuono", "off"):
         for cfl in values:
-            solver = scene_with(cfl, diffusion).solver()
+            scene = dataclasses.replace(base, scheme=base.scheme.replace(cfl=cfl,
+                                                                         diffusion=diffusion))
+            solver = scene.solver()
             try:
-                solver.advance_to(t_end)
+                solver.advance_to(scene.default_t_end)
                 outcome = "stable"
                 largest[diffusion] = max(largest.get(diffusion, 0.0), cfl)
             except SimulationError as error:
@@ -181,14 +177,9 @@ def _sweep(name: str, describe: str, scene_with, t_end: float, values) -> Stress
 
 def cfl_sweep(quick: bool) -> StressResult:
     resolution, t_end_star = (10, 2.0) if quick else (20, 8.0)
-    base = DamBreak(resolution=resolution, t_end_star=t_end_star)
-
-    def scene_with(cfl, diffusion):
-        return dataclasses.replace(base, scheme=base.scheme.replace(cfl=cfl,
-                                                                    diffusion=diffusion))
-
     return _sweep("cfl_sweep", f"dam break, H/dx = {resolution}, to t* = {t_end_star:g}",
-                  scene_with, base.default_t_end, CFL_VALUES[::2] if quick else CFL_VALUES)
+                  DamBreak(resolution=resolution, t_end_star=t_end_star),
+                  CFL_VALUES[::2] if quick else CFL_VALUES)
 
 
 def cfl_sweep_sloshing(quick: bool) -> StressResult:
@@ -199,15 +190,9 @@ def cfl_sweep_sloshing(quick: bool) -> StressResult:
     resolution, periods = (24, 1.0) if quick else (50, 3.0)
     base = load_case("sloshing", [f"scene.resolution={resolution}",
                                   f"scene.t_end_periods={periods}"]).scene
-
-    def scene_with(cfl, diffusion):
-        return dataclasses.replace(base, scheme=base.scheme.replace(cfl=cfl,
-                                                                    diffusion=diffusion))
-
     return _sweep("cfl_sweep_sloshing",
                   f"violent sloshing (A = 0.05 L, T = 0.945 T1), L/dx = {resolution}, "
-                  f"{periods:g} periods", scene_with, base.default_t_end,
-                  CFL_VALUES[::2] if quick else CFL_VALUES)
+                  f"{periods:g} periods", base, CFL_VALUES[::2] if quick else CFL_VALUES)
 
 
 #: a scheme left without its stabilising terms, at the largest steps it accepts

@@ -131,11 +131,15 @@ class HydrostaticTank(Scene):
         x, y = particles.x[fluid], particles.y[fluid]
         return int(np.count_nonzero((x < 0) | (x > self.width) | (y < 0)))
 
-    def mean_surface_level(self, particles: ParticleSet) -> float:
-        """Mean over dx-wide columns of the top fluid particle's height, plus dx/2."""
+    def surface_tops(self, particles: ParticleSet) -> np.ndarray:
+        """Height of the top fluid particle in each dx-wide column that holds fluid."""
         fluid = particles.fluid
         x, y = particles.x[fluid], particles.y[fluid]
         column = np.clip((x / self.dx).astype(int), 0, int(round(self.width / self.dx)) - 1)
         tops = np.full(column.max() + 1, -np.inf)
         np.maximum.at(tops, column, y)
-        return float(np.mean(tops[np.isfinite(tops)]) + 0.5 * self.dx)
+        return tops[np.isfinite(tops)]
+
+    def mean_surface_level(self, particles: ParticleSet) -> float:
+        """Mean over dx-wide columns of the top fluid particle's height, plus dx/2."""
+        return float(np.mean(self.surface_tops(particles)) + 0.5 * self.dx)
