@@ -78,6 +78,12 @@ VARIANTS = {
                        "viscosity TrixiParticles' set-up attributes to Marrone et al. 2011)",
                        {},
                        {"h_ratio": 2.0, "c_factor": 20.0, "alpha": 0.02}),
+    "shifting": ("delta-plus particle shifting (Sun et al. 2017; along walls, none where "
+                 "the surface meets them)", {}, {"shifting": "delta_plus"}),
+    "shifting_h2": ("delta-plus particle shifting at h/dx = 2 (the tensile-stable "
+                    "smoothing length of the rotating square)", {},
+                    {"shifting": "delta_plus", "h_ratio": 2.0}),
+    "h2": ("h/dx = 2 without shifting", {}, {"h_ratio": 2.0}),
 }
 
 

@@ -23,6 +23,7 @@ DIFFUSION_FORMS = {"off": _codes.DIFFUSION_OFF, "molteni": _codes.DIFFUSION_MOLT
                    "antuono": _codes.DIFFUSION_ANTUONO}
 REINIT_FORMS = {"off": _codes.REINIT_OFF, "shepard": _codes.REINIT_SHEPARD,
                 "mls": _codes.REINIT_MLS}
+SHIFTING_FORMS = {"off": _codes.SHIFTING_OFF, "delta_plus": _codes.SHIFTING_DELTA_PLUS}
 
 
 @dataclass(frozen=True)
@@ -42,6 +43,10 @@ class Scheme:
     reinit_every  steps between re-initialisations
     cfl           acoustic Courant number in dt <= cfl h / (c0 + max|u|)
     force_cfl     C_f in dt <= C_f sqrt(h / max|a|)
+    shifting      particle shifting after each step: off, or delta_plus (Sun et al.
+                  2017; scaled by the fastest particle's speed, along the free surface
+                  and the walls near them); keeps the lattice ordered where the pressure
+                  is negative (the rotating square of the stress suite)
     """
 
     kernel: str = "wendland_c2"
@@ -56,6 +61,7 @@ class Scheme:
     reinit_every: int = 30
     cfl: float = 0.25
     force_cfl: float = 0.25
+    shifting: str = "off"
 
     def __post_init__(self):
         self.validate()
@@ -86,6 +92,7 @@ class Scheme:
         choice("kernel", KERNELS)
         choice("diffusion", DIFFUSION_FORMS)
         choice("reinit", REINIT_FORMS)
+        choice("shifting", SHIFTING_FORMS)
         number("h_ratio", 1.2, 3.0)
         number("c_factor", 3.0, 200.0)
         number("rho0", 1e-3, 1e5)

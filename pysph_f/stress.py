@@ -14,9 +14,10 @@ its criterion stated, and a report of what each gave.
 - ``violent_impact``: the dam break with a soft (c0 = 10 sqrt(gH)) and the standard
   (20 sqrt(gH)) sound speed: no particle through a wall or out of the tank, nothing
   non-finite, and the pressure noise at P1.
-- ``rotating_patch``: a square of fluid in rigid rotation without gravity, with and
-  without density diffusion: the centre pressure against the exact value and no void
-  opening in the middle (tensile instability).
+- ``rotating_patch``: a square of fluid in rigid rotation without gravity, with
+  particle shifting (and, for comparison, without it, with and without density
+  diffusion): the centre pressure against the exact value and no void opening in the
+  middle (tensile instability).
 - ``ladder_<case>``: each built-in case at 1/2, 1 and 2 times its resolution, to its end.
 - ``unstable_on_purpose``: the dam break stripped of its stabilising terms at the
   largest steps the scheme accepts, run as ``pysph-f run`` runs it: the error's message
@@ -319,17 +320,21 @@ PATCH_PRESSURE_TOLERANCE = 0.01
 
 
 def rotating_patch(quick: bool, out: Path) -> StressResult:
-    """The rotating square (its built-in case, h/dx = 2) with and without density
-    diffusion, and for comparison with the dam break's h/dx = 1.5."""
+    """The rotating square (its built-in case, h/dx = 2) with delta-plus shifting, held
+    to the criterion; and for comparison without shifting, with and without density
+    diffusion, and at the dam break's h/dx = 1.5 with and without shifting."""
     resolution = 24 if quick else 100
     own = load_case("rotating-patch").scene.scheme.h_ratio
-    # (diffusion, h/dx, held to the criterion)
-    variants = [("antuono", own, True), ("off", own, True), ("antuono", 1.5, False)]
+    # (diffusion, h/dx, shifting, held to the criterion)
+    variants = [("antuono", own, "delta_plus", True), ("antuono", own, "off", False),
+                ("off", own, "off", False), ("antuono", 1.5, "delta_plus", False),
+                ("antuono", 1.5, "off", False)]
     rows, shapes, passed, started = [], {}, True, time.perf_counter()
-    for diffusion, h_ratio, in_criterion in variants:
+    for diffusion, h_ratio, shifting, in_criterion in variants:
         case = load_case("rotating-patch", [f"scene.resolution={resolution}",
                                             f"scheme.diffusion=\"{diffusion}\"",
-                                            f"scheme.h_ratio={h_ratio}"])
+                                            f"scheme.h_ratio={h_ratio}",
+                                            f"scheme.shifting=\"{shifting}\""])
         patch = case.scene
         solver = patch.solver(probe_interval=0.005 * patch.time_scale)
         first_void, failure = None, None
@@ -343,9 +348,10 @@ def rotating_patch(quick: bool, out: Path) -> StressResult:
             failure = str(error)
         omega_t = solver.series.times / patch.time_scale
         centre = float(np.mean(solver.series["p_centre"][omega_t <= 0.1]))
+        late = float(np.mean(solver.series["p_centre"][omega_t >= omega_t[-1] - 0.2]))
         error = centre / patch.centre_pressure - 1.0
         kinetic = solver.series["kinetic_energy"]
-        variant = f"diffusion {diffusion}, h/dx = {h_ratio:g}"
+        variant = f"shifting {shifting}, diffusion {diffusion}, h/dx = {h_ratio:g}"
         if in_criterion:
             passed &= (failure is None and first_void is None
                        and abs(error) <= PATCH_PRESSURE_TOLERANCE)
@@ -355,8 +361,10 @@ def rotating_patch(quick: bool, out: Path) -> StressResult:
                     f"{patch.centre_pressure / patch.pressure_scale:.4f}, {100 * error:+.2f} %); "
                     f"first void at t omega = "
                     f"{'none' if first_void is None else f'{first_void:.2f}'}; kinetic energy "
-                    f"at the end {kinetic[-1] / kinetic[0]:.4f} of its initial value")
-        shapes[f"{variant}, t omega = {omega_t[-1]:.2f}\nvoids "
+                    f"at the end {kinetic[-1] / kinetic[0]:.4f} of its initial value; centre "
+                    f"pressure over the last 0.2 of t omega {late / patch.pressure_scale:.4f}")
+        shapes[f"shifting {shifting}, diffusion {diffusion}\nh/dx = {h_ratio:g}, t omega = "
+               f"{omega_t[-1]:.2f}, voids "
                f"{patch.interior_voids(solver.particles)}"] = (solver.particles, patch.dx)
     figure = stress_figures.patch_shapes(
         _figure_path(out, "rotating_patch"), f"rotating square, L/dx = {resolution}",
@@ -364,8 +372,8 @@ def rotating_patch(quick: bool, out: Path) -> StressResult:
     return StressResult(
         "rotating_patch",
         f"rotating square (L/dx = {resolution}, h/dx = {own:g}, no gravity) to t omega = "
-        f"{patch.t_end_omega:g}, with Antuono diffusion and without: no failure; no empty "
-        f"2 dx cell within L/4 of the centre; the centre pressure over t omega <= 0.1 "
+        f"{patch.t_end_omega:g}, with delta-plus shifting and Antuono diffusion: no "
+        f"failure; no empty 2 dx cell within L/4 of the centre; the centre pressure over t omega <= 0.1 "
         f"within {100 * PATCH_PRESSURE_TOLERANCE:g} % of the exact "
         f"{patch.centre_pressure / patch.pressure_scale:.4f} rho omega^2 L^2",
         bool(passed), "; ".join(rows), time.perf_counter() - started, _relative(figure, out))

@@ -11,7 +11,7 @@ from pysph_f import motion, probes
 from pysph_f.errors import STATUS_ERRORS, STATUS_STOP_REQUESTED
 from pysph_f.particles import INT_FIELDS, KIND_NAMES, REAL_FIELDS
 from pysph_f.scenes import HydrostaticTank
-from pysph_f.scheme import DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS
+from pysph_f.scheme import DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS, SHIFTING_FORMS
 
 
 def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
@@ -23,6 +23,7 @@ def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
     ("KERNEL_", (), set(KERNELS.values())),
     ("DIFFUSION_", (), set(DIFFUSION_FORMS.values())),
     ("REINIT_", (), set(REINIT_FORMS.values())),
+    ("SHIFTING_", (), set(SHIFTING_FORMS.values())),
     ("KIND_", (), set(KIND_NAMES)),
     ("MOTION_", ("MOTION_PARAM_",), {motion.LAW_NONE, motion.LAW_HARMONIC, motion.LAW_TABLE}),
     ("RAMP_", (), set(motion.RAMP_SHAPES.values())),
@@ -150,6 +151,7 @@ BAD = (
     [(f"kernel {v}", _set_int_option("KERNEL", v)) for v in _beyond("KERNEL_")]
     + [(f"diffusion {v}", _set_int_option("DIFFUSION", v)) for v in _beyond("DIFFUSION_")]
     + [(f"reinit {v}", _set_int_option("REINIT", v)) for v in _beyond("REINIT_")]
+    + [(f"shifting {v}", _set_int_option("SHIFTING", v)) for v in _beyond("SHIFTING_")]
     + [("reinit_every 0", _set_int_option("REINIT_EVERY", 0)),
        ("periodic_x 2", _set_int_option("PERIODIC_X", 2)),
        ("periodic_y -1", _set_int_option("PERIODIC_Y", -1))]

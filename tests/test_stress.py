@@ -44,10 +44,6 @@ def test_unknown_stress_case_is_one_line(capsys):
 KNOWN_FAILING = {
     "perturbed_start_0.1": "kinetic energy at t* = 20 still 0.101 of its peak (criterion "
                            "0.1), max |u| 0.025 sqrt(gH): the lattice has not settled yet",
-    "rotating_patch": "tensile instability: at L/dx = 100 a void opens in the middle at t omega "
-                      "= 1.55 with diffusion and 1.60 without (0.80 at h/dx = 1.5); the "
-                      "centre pressure is within 0.02 % of the exact at the start. Shifting "
-                      "(issue 13) is the remedy",
 }
 
 

@@ -23,6 +23,10 @@ module sph_codes
     integer(ip), parameter :: REINIT_SHEPARD = 1
     integer(ip), parameter :: REINIT_MLS = 2
 
+    ! particle shifting (sph_shifting)
+    integer(ip), parameter :: SHIFTING_OFF = 0
+    integer(ip), parameter :: SHIFTING_DELTA_PLUS = 1    ! Sun et al. 2017
+
     ! particle kinds
     integer(ip), parameter :: KIND_FLUID = 0
     integer(ip), parameter :: KIND_WALL = 1      ! fixed dummy particles: never moved
@@ -109,7 +113,8 @@ module sph_codes
     integer(ip), parameter :: INT_OPTION_PERIODIC_Y = 6
     integer(ip), parameter :: INT_OPTION_MOTION_LAW = 7
     integer(ip), parameter :: INT_OPTION_RAMP_SHAPE = 8
-    integer(ip), parameter :: INT_OPTION_COUNT = 8
+    integer(ip), parameter :: INT_OPTION_SHIFTING = 9
+    integer(ip), parameter :: INT_OPTION_COUNT = 9
     ! real options
     integer(ip), parameter :: REAL_OPTION_H = 1
     integer(ip), parameter :: REAL_OPTION_C0 = 2
@@ -126,7 +131,9 @@ module sph_codes
     integer(ip), parameter :: REAL_OPTION_BOX_HI_X = 13
     integer(ip), parameter :: REAL_OPTION_BOX_HI_Y = 14
     integer(ip), parameter :: REAL_OPTION_PROBE_INTERVAL = 15
-    integer(ip), parameter :: REAL_OPTION_COUNT = 15
+    ! the particle spacing, which the particle shifting takes
+    integer(ip), parameter :: REAL_OPTION_DX = 16
+    integer(ip), parameter :: REAL_OPTION_COUNT = 16
     ! probes: the columns of probe_geometry(slots, PROBE_GEOMETRY_COUNT)
     integer(ip), parameter :: PROBE_GEOMETRY_X = 1
     integer(ip), parameter :: PROBE_GEOMETRY_Y = 2

@@ -36,6 +36,10 @@ contains
         if (int_options(INT_OPTION_REINIT) < REINIT_OFF .or. &
             int_options(INT_OPTION_REINIT) > REINIT_MLS) return
         if (int_options(INT_OPTION_REINIT_EVERY) < 1) return
+        if (int_options(INT_OPTION_SHIFTING) < SHIFTING_OFF .or. &
+            int_options(INT_OPTION_SHIFTING) > SHIFTING_DELTA_PLUS) return
+        if (int_options(INT_OPTION_SHIFTING) /= SHIFTING_OFF .and. &
+            .not. real_options(REAL_OPTION_DX) > 0) return
         if (any(int_options(INT_OPTION_PERIODIC_X:INT_OPTION_PERIODIC_Y) < 0) .or. &
             any(int_options(INT_OPTION_PERIODIC_X:INT_OPTION_PERIODIC_Y) > 1)) return
         if (.not. (real_options(REAL_OPTION_H) > 0 .and. real_options(REAL_OPTION_C0) > 0)) return
@@ -71,6 +75,8 @@ contains
         scheme%delta = real_options(REAL_OPTION_DELTA)
         scheme%cfl = real_options(REAL_OPTION_CFL)
         scheme%force_cfl = real_options(REAL_OPTION_FORCE_CFL)
+        scheme%shifting = int_options(INT_OPTION_SHIFTING)
+        scheme%dx = real_options(REAL_OPTION_DX)
     end subroutine scheme_from_options
 
     !> Normals are given in the body frame; move_bodies rotates them with a body.

@@ -17,6 +17,8 @@ module sph_integrator
     use sph_probes, only: probe_set_t, sample_probes, probes_track_energy
     use sph_loads, only: fluid_load
     use sph_stop_signal, only: stop_signal_noted
+    use sph_shifting, only: shift_particles
+    use sph_codes, only: SHIFTING_OFF
     !$ use omp_lib, only: omp_get_wtime
     implicit none
     private
@@ -219,6 +221,8 @@ contains
                 call move_bodies(state, motion, clock%t)
                 return
             end if
+            if (scheme%shifting /= SHIFTING_OFF) &
+                call shift_particles(state, cells, scheme, dt, fluid_speed, fluid_lo, fluid_hi)
             if (clock%t + dt >= t_target) then
                 clock%t = t_target
             else

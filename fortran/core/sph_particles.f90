@@ -33,6 +33,8 @@ module sph_particles
         ! fluid_before(k): fluid particles at sorted positions 1 .. k - 1, so that the
         ! fluid in an index range first..last is fluid_before(last + 1) - fluid_before(first)
         integer, allocatable :: fluid_before(:)
+        ! the displacement of the particle shifting (sph_shifting)
+        real(wp), allocatable :: shift_x(:), shift_y(:)
         ! scratch for permutation
         real(wp), allocatable :: real_scratch(:)
         integer, allocatable :: int_scratch(:)
@@ -57,6 +59,7 @@ contains
         allocate (state%fluid_index(n), state%boundary_index(n), state%body_index(n))
         allocate (state%fluid_before(n + 1))
         allocate (state%real_scratch(n), state%int_scratch(n))
+        allocate (state%shift_x(n), state%shift_y(n))
         state%ax = 0.0_wp
         state%ay = 0.0_wp
         state%grad_rho_x = 0.0_wp

@@ -2,7 +2,7 @@
 !> and time-step controls, plus the status codes every core routine returns.
 module sph_scheme
     use sph_kinds, only: wp
-    use sph_codes, only: KERNEL_WENDLAND_C2, DIFFUSION_OFF, DIFFUSION_MOLTENI, DIFFUSION_ANTUONO, REINIT_OFF, &
+    use sph_codes, only: KERNEL_WENDLAND_C2, SHIFTING_OFF, DIFFUSION_OFF, DIFFUSION_MOLTENI, DIFFUSION_ANTUONO, REINIT_OFF, &
         REINIT_SHEPARD, REINIT_MLS, STATUS_OK, STATUS_NON_FINITE, &
         STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_INVALID_INPUT, STATUS_STOP_REQUESTED
     implicit none
@@ -29,6 +29,8 @@ module sph_scheme
         real(wp) :: cfl = 0.25_wp                  ! acoustic Courant number
         real(wp) :: force_cfl = 0.25_wp            ! C_f in dt <= C_f sqrt(h / |a|)
         real(wp) :: dt_collapse_ratio = 1.0e-4_wp  ! of the acoustic step cfl h / c0
+        integer :: shifting = SHIFTING_OFF
+        real(wp) :: dx = 0.0_wp                    ! particle spacing, for the shifting
     end type scheme_t
 
 end module sph_scheme

@@ -7,6 +7,8 @@ that leave the dam-break front error as it is (Molteni diffusion, CFL 0.4), and 
 the linear sloshing case's (h/dx = 2 without artificial viscosity: pure delta-SPH;
 `h2.0`, with it, is the violent sloshing cases'; `h2.5_alpha0` is a wider kernel
 still, on which the free first mode's period error falls from -0.5 % to -0.25 %).
+`shifting` adds delta-plus particle shifting, and `shifting_h2.0` does so at the
+tensile-stable h/dx = 2 of the rotating square.
 The quintic spline runs at h/dx = 1.2: its support is 3h, so that h keeps about as
 many neighbours (support 3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather
 than 2.25 times as many.
@@ -44,6 +46,8 @@ VARIANTS = {v.name: v for v in [
     Variant("molteni_cfl0.4", {"diffusion": "molteni", "cfl": 0.4}),
     Variant("h2.0_alpha0", {"h_ratio": 2.0, "alpha": 0.0}),
     Variant("h2.5_alpha0", {"h_ratio": 2.5, "alpha": 0.0}),
+    Variant("shifting", {"shifting": "delta_plus"}),
+    Variant("shifting_h2.0", {"shifting": "delta_plus", "h_ratio": 2.0}),
 ]}
 
 
