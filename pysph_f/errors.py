@@ -50,6 +50,10 @@ class CoreInputError(SimulationError):
     cause = "the Fortran core rejected its input"
 
 
+class CapacityExceededError(SimulationError):
+    cause = "a body law needed more particles than the state has room for"
+
+
 class OutputError(RuntimeError):
     """The run could not write its output (a full disk, a file system error). The
     outputs written before stay whole; the run continues with --restart from its
@@ -87,4 +91,5 @@ STATUS_ERRORS = {
     _codes.STATUS_DT_COLLAPSE: TimeStepCollapseError,
     _codes.STATUS_LEFT_DOMAIN: ParticleLeftDomainError,
     _codes.STATUS_INVALID_INPUT: CoreInputError,
+    _codes.STATUS_CAPACITY_EXCEEDED: CapacityExceededError,
 }

@@ -92,7 +92,7 @@ class Solver:
     def __init__(self, particles: ParticleSet, scheme: Scheme, dx: float, c0: float,
                  domain: Domain, gravity: tuple[float, float] = (0.0, -9.81),
                  motion: Motion | None = None, probes: list[Probe] | None = None,
-                 probe_interval: float = 0.0):
+                 probe_interval: float = 0.0, capacity: int | None = None):
         if not (dx > 0 and math.isfinite(dx)):
             raise CaseError("dx", f"particle spacing must be positive, got {dx}")
         if not (c0 > 0 and math.isfinite(c0)):
@@ -101,6 +101,14 @@ class Solver:
         if probes and not probe_interval > 0:
             raise CaseError("probe_interval", "must be positive when probes are given")
         self.particles = particles
+        n = len(particles.x)
+        self.capacity = n if capacity is None else capacity
+        if not (isinstance(self.capacity, (int, np.integer)) and self.capacity >= n):
+            raise CaseError("capacity", f"room for particles must be an integer of at least "
+                                        f"the {n} given, got {capacity!r}")
+        self.capacity = int(self.capacity)
+        # ids are never reused: a particle the core creates gets the next one
+        self.next_id = int(particles.id.max()) + 1 if n else 0
         self.scheme = scheme
         self.dx = float(dx)
         self.h = scheme.h_ratio * self.dx
@@ -158,10 +166,11 @@ class Solver:
     def clock(self) -> dict:
         """Everything besides the particles that a restart needs."""
         return dict(t=self.t, step=self.step, steps_since_reinit=self.steps_since_reinit,
-                    next_probe_time=self.next_probe_time, budget=self.budget.tolist())
+                    next_probe_time=self.next_probe_time, budget=self.budget.tolist(),
+                    next_id=self.next_id)
 
     def set_clock(self, t: float, step: int, steps_since_reinit: int, next_probe_time: float,
-                  budget=(0.0,) * 4):
+                  budget=(0.0,) * 4, next_id: int | None = None):
         self.t = float(t)
         self.step = int(step)
         self.steps_since_reinit = int(steps_since_reinit)
@@ -169,6 +178,10 @@ class Solver:
         # a checkpoint from before the wall work was kept holds three terms
         self.budget = np.zeros(BUDGET_TERMS)
         self.budget[:len(budget)] = budget
+        # a checkpoint from before particles could be created has none: ids then run to
+        # the largest in the state
+        if next_id is not None:
+            self.next_id = max(int(next_id), self.next_id)
 
     def advance_to(self, t_end: float) -> None:
         """Run the step loop in Fortran until t == t_end (the last step is shortened).
@@ -187,8 +200,10 @@ class Solver:
             capacity = 1
         sample_times = np.zeros(capacity)
         sample_values = np.zeros(max(n_probes, 1) * capacity)
-        state_real, state_int = _pack_state(ps)
+        state_real, state_int = _pack_state(ps, self.capacity)
         int_clock = np.zeros(_codes.INT_CLOCK_COUNT, dtype=np.int32)
+        int_clock[_codes.INT_CLOCK_N_ACTIVE - 1] = len(ps.x)
+        int_clock[_codes.INT_CLOCK_NEXT_ID - 1] = self.next_id
         int_clock[_codes.INT_CLOCK_STEP - 1] = self.step
         int_clock[_codes.INT_CLOCK_STEPS_SINCE_REINIT - 1] = self.steps_since_reinit
         real_clock = np.zeros(_codes.REAL_CLOCK_COUNT)
@@ -219,7 +234,13 @@ class Solver:
             if stop_on_signals:
                 _core.disarm_stop_signals()
         elapsed = _time.perf_counter() - started
-        _unpack_state(ps, state_real, state_int)
+        n_active = int(int_clock[_codes.INT_CLOCK_N_ACTIVE - 1])
+        if n_active == len(ps.x):
+            _unpack_state(ps, state_real, state_int)
+        else:
+            # the core created or retired particles: a new set of the new size
+            self.particles = _state_particles(state_real[:n_active], state_int[:n_active])
+        self.next_id = int(int_clock[_codes.INT_CLOCK_NEXT_ID - 1])
 
         n_steps = int(int_report[_codes.INT_REPORT_STEPS - 1])
         n_samples = int(int_report[_codes.INT_REPORT_SAMPLES - 1])
@@ -292,24 +313,37 @@ class Solver:
         return int(np.count_nonzero(self.particles.kind == BODY))
 
 
-def _pack_state(particles: ParticleSet) -> tuple[np.ndarray, np.ndarray]:
-    """The particle fields as the core's state_real and state_int (Fortran order)."""
+def _pack_state(particles: ParticleSet, capacity: int | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """The particle fields as the core's state_real and state_int (Fortran order), in
+    rows 0 .. n - 1 of arrays with room for ``capacity`` (n if not given)."""
     n = len(particles.x)
-    state_real = np.empty((n, _codes.REAL_FIELD_COUNT), order="F")
+    rows = n if capacity is None else capacity
+    state_real = np.zeros((rows, _codes.REAL_FIELD_COUNT), order="F")
     for name in REAL_FIELDS:
-        state_real[:, getattr(_codes, f"REAL_FIELD_{name.upper()}") - 1] = getattr(particles, name)
-    state_int = np.empty((n, _codes.INT_FIELD_COUNT), dtype=np.int32, order="F")
+        state_real[:n, getattr(_codes, f"REAL_FIELD_{name.upper()}") - 1] = getattr(particles, name)
+    state_int = np.zeros((rows, _codes.INT_FIELD_COUNT), dtype=np.int32, order="F")
     for name in INT_FIELDS:
-        state_int[:, getattr(_codes, f"INT_FIELD_{name.upper()}") - 1] = getattr(particles, name)
+        state_int[:n, getattr(_codes, f"INT_FIELD_{name.upper()}") - 1] = getattr(particles, name)
     return state_real, state_int
 
 
+def _state_particles(state_real: np.ndarray, state_int: np.ndarray) -> ParticleSet:
+    """A particle set of the core's rows."""
+    real = {name: state_real[:, getattr(_codes, f"REAL_FIELD_{name.upper()}") - 1].copy()
+            for name in REAL_FIELDS}
+    integer = {name: state_int[:, getattr(_codes, f"INT_FIELD_{name.upper()}") - 1].copy()
+               for name in INT_FIELDS}
+    return ParticleSet(**real, **integer)
+
+
 def _unpack_state(particles: ParticleSet, state_real: np.ndarray, state_int: np.ndarray) -> None:
-    """Copy the core's state back into the particle arrays, in place."""
+    """Copy the core's rows 0 .. n - 1 back into the particle arrays, in place."""
+    n = len(particles.x)
     for name in REAL_FIELDS:
-        getattr(particles, name)[:] = state_real[:, getattr(_codes, f"REAL_FIELD_{name.upper()}") - 1]
+        getattr(particles, name)[:] = state_real[:n, getattr(_codes, f"REAL_FIELD_{name.upper()}") - 1]
     for name in INT_FIELDS:
-        getattr(particles, name)[:] = state_int[:, getattr(_codes, f"INT_FIELD_{name.upper()}") - 1]
+        getattr(particles, name)[:] = state_int[:n, getattr(_codes, f"INT_FIELD_{name.upper()}") - 1]
 
 
 #: fixed by OMP_NUM_THREADS or set_threads; otherwise chosen before each call of the

@@ -24,7 +24,7 @@ def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
     ("DIFFUSION_", (), set(DIFFUSION_FORMS.values())),
     ("REINIT_", (), set(REINIT_FORMS.values())),
     ("SHIFTING_", (), set(SHIFTING_FORMS.values())),
-    ("KIND_", (), set(KIND_NAMES)),
+    ("KIND_", ("KIND_RETIRED",), set(KIND_NAMES)),
     ("MOTION_", ("MOTION_PARAM_",), {motion.LAW_NONE, motion.LAW_HARMONIC, motion.LAW_TABLE}),
     ("RAMP_", (), set(motion.RAMP_SHAPES.values())),
     ("STATUS_", (), {_codes.STATUS_OK, STATUS_STOP_REQUESTED, *STATUS_ERRORS}),
@@ -73,6 +73,14 @@ def test_particle_field_layout_names_every_field():
 
 # --- the core checks what it is given ----------------------------------------------
 
+def solver_int_clock(solver):
+    """The step clock at t = 0 with every particle in use."""
+    clock = np.zeros(_codes.INT_CLOCK_COUNT, dtype=np.int32)
+    clock[_codes.INT_CLOCK_N_ACTIVE - 1] = len(solver.particles.x)
+    clock[_codes.INT_CLOCK_NEXT_ID - 1] = solver.next_id
+    return clock
+
+
 @pytest.fixture(scope="module")
 def call():
     """A function that runs one short call of the core on a small tank with the
@@ -86,7 +94,7 @@ def call():
         arrays = dict(state_real=state_real, state_int=state_int, int_options=int_options,
                       real_options=real_options, **solver.motion_arguments,
                       **solver._probe_arguments,
-                      int_clock=np.zeros(_codes.INT_CLOCK_COUNT, dtype=np.int32),
+                      int_clock=solver_int_clock(solver),
                       real_clock=np.zeros(_codes.REAL_CLOCK_COUNT), t_target=1e-3,
                       sample_times=np.zeros(8),
                       sample_values=np.zeros(8 * len(solver.series.probes)),
@@ -130,6 +138,18 @@ def _set_probe_kind(value):
     return change
 
 
+def _set_int_clock(name, value):
+    def change(arrays):
+        rows = arrays["state_int"].shape[0]
+        arrays["int_clock"][getattr(_codes, f"INT_CLOCK_{name}") - 1] = \
+            value(rows) if callable(value) else value
+    return change
+
+
+def _repeat_id(arrays):
+    arrays["state_int"][1, _codes.INT_FIELD_ID - 1] = arrays["int_clock"][_codes.INT_CLOCK_NEXT_ID - 1]
+
+
 def _shorten(name):
     def change(arrays):
         arrays[name] = np.ascontiguousarray(arrays[name][:-1])
@@ -158,7 +178,11 @@ BAD = (
     + [(f"motion law {v}", _set_int_option("MOTION_LAW", v))
        for v in _beyond("MOTION_", exclude=("MOTION_PARAM_",))]
     + [(f"ramp shape {v}", _set_int_option("RAMP_SHAPE", v)) for v in _beyond("RAMP_")]
-    + [(f"particle kind {v}", _set_kind(v)) for v in _beyond("KIND_")]
+    + [(f"particle kind {v}", _set_kind(v))
+       for v in _beyond("KIND_", exclude=("KIND_RETIRED",)) + [_codes.KIND_RETIRED - 1]]
+    + [("no particle in use", _set_int_clock("N_ACTIVE", 0)),
+       ("more in use than rows", _set_int_clock("N_ACTIVE", lambda rows: rows + 1)),
+       ("next id already taken", _repeat_id)]
     + [(f"probe kind {v}", _set_probe_kind(v))
        for v in _beyond("PROBE_", exclude=("PROBE_GEOMETRY_",))]
     + [(f"{name} {value}", _set_real_option(name, value))

@@ -17,7 +17,7 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     ! range returns STATUS_INVALID_INPUT with nothing changed.
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_codes
-    use sph_facade, only: layout_is_valid, options_are_valid, kinds_are_valid, &
+    use sph_facade, only: layout_is_valid, options_are_valid, active_rows_are_valid, &
                           scheme_from_options, state_from_arrays, state_to_arrays
     use sph_scheme, only: scheme_t
     use sph_particles, only: particle_state_t
@@ -84,7 +84,8 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     if (n_int_clock /= INT_CLOCK_COUNT .or. n_real_clock /= REAL_CLOCK_COUNT) return
     if (n_geometry /= PROBE_GEOMETRY_COUNT .or. n_motion_params /= MOTION_PARAM_COUNT) return
     if (.not. options_are_valid(int_options, real_options)) return
-    if (.not. kinds_are_valid(state_int)) return
+    if (.not. active_rows_are_valid(state_int, int_clock(INT_CLOCK_N_ACTIVE), &
+                                    int_clock(INT_CLOCK_NEXT_ID))) return
     if (.not. probes_are_valid()) return
     call set_motion(motion, int_options(INT_OPTION_MOTION_LAW), motion_params, &
                     int_options(INT_OPTION_RAMP_SHAPE), table_t, reshape(table_q, [3, n_table]))
@@ -99,7 +100,8 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     probes%interval = real_options(REAL_OPTION_PROBE_INTERVAL)
     probes%capacity = max_samples
     allocate (probes%times(max_samples), probes%values(n_probes, max_samples))
-    call state_from_arrays(state, state_real, state_int)
+    call state_from_arrays(state, state_real, state_int, int_clock(INT_CLOCK_N_ACTIVE), &
+                           int_clock(INT_CLOCK_NEXT_ID))
     call allocate_cell_list(cells, n, kernel_support_factor(scheme%kernel) * scheme%h, &
                             [real_options(REAL_OPTION_BOX_LO_X), real_options(REAL_OPTION_BOX_LO_Y)], &
                             [real_options(REAL_OPTION_BOX_HI_X), real_options(REAL_OPTION_BOX_HI_Y)], &
@@ -120,6 +122,8 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     real_clock(REAL_CLOCK_BUDGET:REAL_CLOCK_BUDGET + 3) = clock%budget
     int_clock(INT_CLOCK_STEP) = clock%step
     int_clock(INT_CLOCK_STEPS_SINCE_REINIT) = clock%steps_since_reinit
+    int_clock(INT_CLOCK_N_ACTIVE) = state%n
+    int_clock(INT_CLOCK_NEXT_ID) = state%next_id
     sample_times(1:probes%n_samples) = probes%times(1:probes%n_samples)
     sample_values(1:n_probes * probes%n_samples) = &
         reshape(probes%values(:, 1:probes%n_samples), [n_probes * probes%n_samples])
@@ -316,7 +320,7 @@ subroutine time_passes(n, n_real_fields, n_int_fields, state_real, state_int, &
                        subdivision, n_repeat, seconds, status)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_codes
-    use sph_facade, only: layout_is_valid, options_are_valid, kinds_are_valid, &
+    use sph_facade, only: layout_is_valid, options_are_valid, active_rows_are_valid, &
                           scheme_from_options, state_from_arrays
     use sph_scheme, only: scheme_t
     use sph_particles, only: particle_state_t
@@ -349,9 +353,11 @@ subroutine time_passes(n, n_real_fields, n_int_fields, state_real, state_int, &
     seconds = 0
     if (.not. layout_is_valid(state_real, state_int, int_options, real_options)) return
     if (.not. options_are_valid(int_options, real_options)) return
-    if (.not. kinds_are_valid(state_int) .or. n_repeat < 1) return
+    if (n_repeat < 1) return
+    ! every row in use
+    if (.not. active_rows_are_valid(state_int, n, maxval(state_int(:, INT_FIELD_ID)) + 1)) return
     call scheme_from_options(scheme, int_options, real_options)
-    call state_from_arrays(state, state_real, state_int)
+    call state_from_arrays(state, state_real, state_int, n, maxval(state_int(:, INT_FIELD_ID)) + 1)
     call allocate_cell_list(cells, n, kernel_support_factor(scheme%kernel) * scheme%h, &
                             [real_options(REAL_OPTION_BOX_LO_X), real_options(REAL_OPTION_BOX_LO_Y)], &
                             [real_options(REAL_OPTION_BOX_HI_X), real_options(REAL_OPTION_BOX_HI_Y)], &

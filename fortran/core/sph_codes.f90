@@ -28,6 +28,9 @@ module sph_codes
     integer(ip), parameter :: SHIFTING_DELTA_PLUS = 1    ! Sun et al. 2017
 
     ! particle kinds
+    ! in the core only, between a particle's retirement and the next cell sort, which
+    ! drops it (sph_particles): never valid in a caller's state
+    integer(ip), parameter :: KIND_RETIRED = -1
     integer(ip), parameter :: KIND_FLUID = 0
     integer(ip), parameter :: KIND_WALL = 1      ! fixed dummy particles: never moved
     integer(ip), parameter :: KIND_BODY = 2      ! dummy particles of a moving or deforming body
@@ -85,6 +88,8 @@ module sph_codes
     integer(ip), parameter :: STATUS_INVALID_INPUT = 4
     ! a signal asked the loop to stop (failed_id holds its number); the state is whole
     integer(ip), parameter :: STATUS_STOP_REQUESTED = 5
+    ! a body law had to create a particle beyond the state's capacity
+    integer(ip), parameter :: STATUS_CAPACITY_EXCEEDED = 6
 
     ! positions in the grouped arrays of the facade's `advance` (fortran/api/sph_api.f90)
     ! real particle fields: the columns of state_real(n, REAL_FIELD_COUNT)
@@ -142,7 +147,11 @@ module sph_codes
     ! the run's clock, kept by the caller between calls
     integer(ip), parameter :: INT_CLOCK_STEP = 1
     integer(ip), parameter :: INT_CLOCK_STEPS_SINCE_REINIT = 2
-    integer(ip), parameter :: INT_CLOCK_COUNT = 2
+    ! the particles in use (rows 1 .. n of the state arrays, whose length is the
+    ! capacity) and the id the next created particle gets: both change in the core
+    integer(ip), parameter :: INT_CLOCK_N_ACTIVE = 3
+    integer(ip), parameter :: INT_CLOCK_NEXT_ID = 4
+    integer(ip), parameter :: INT_CLOCK_COUNT = 4
     integer(ip), parameter :: REAL_CLOCK_T = 1
     integer(ip), parameter :: REAL_CLOCK_NEXT_PROBE_TIME = 2
     ! the energy budget's time integrals: work of the body, viscous and diffusive

@@ -10,7 +10,7 @@ module sph_facade
     implicit none
     private
 
-    public :: layout_is_valid, options_are_valid, kinds_are_valid
+    public :: layout_is_valid, options_are_valid, active_rows_are_valid
     public :: scheme_from_options, state_from_arrays, state_to_arrays
 
 contains
@@ -52,11 +52,17 @@ contains
         options_are_valid = .true.
     end function options_are_valid
 
-    pure logical function kinds_are_valid(state_int)
-        integer, intent(in) :: state_int(:, :)
-        kinds_are_valid = all(state_int(:, INT_FIELD_KIND) >= KIND_FLUID .and. &
-                              state_int(:, INT_FIELD_KIND) <= KIND_BODY)
-    end function kinds_are_valid
+    !> The rows in use: 1 .. n_active, within the arrays' length; their kinds known;
+    !> the next id beyond every id in use (ids are then unique as long as the caller's
+    !> are: the core never reuses one).
+    pure logical function active_rows_are_valid(state_int, n_active, next_id)
+        integer, intent(in) :: state_int(:, :), n_active, next_id
+        active_rows_are_valid = .false.
+        if (n_active < 1 .or. n_active > size(state_int, 1)) return
+        if (.not. all(state_int(1:n_active, INT_FIELD_KIND) >= KIND_FLUID .and. &
+                      state_int(1:n_active, INT_FIELD_KIND) <= KIND_BODY)) return
+        active_rows_are_valid = next_id > maxval(state_int(1:n_active, INT_FIELD_ID))
+    end function active_rows_are_valid
 
     pure subroutine scheme_from_options(scheme, int_options, real_options)
         type(scheme_t), intent(out) :: scheme
@@ -79,46 +85,54 @@ contains
         scheme%dx = real_options(REAL_OPTION_DX)
     end subroutine scheme_from_options
 
-    !> Normals are given in the body frame; move_bodies rotates them with a body.
-    subroutine state_from_arrays(state, state_real, state_int)
+    !> Rows 1 .. n_active of the arrays are in use, and their length is the state's
+    !> capacity. Normals are given in the body frame; move_bodies rotates them.
+    subroutine state_from_arrays(state, state_real, state_int, n_active, next_id)
         type(particle_state_t), intent(inout) :: state
         real(wp), intent(in) :: state_real(:, :)
         integer, intent(in) :: state_int(:, :)
-        call allocate_state(state, size(state_real, 1))
-        state%x = state_real(:, REAL_FIELD_X)
-        state%y = state_real(:, REAL_FIELD_Y)
-        state%u = state_real(:, REAL_FIELD_U)
-        state%v = state_real(:, REAL_FIELD_V)
-        state%rho = state_real(:, REAL_FIELD_RHO)
-        state%p = state_real(:, REAL_FIELD_P)
-        state%m = state_real(:, REAL_FIELD_M)
-        state%x_ref = state_real(:, REAL_FIELD_X_REF)
-        state%y_ref = state_real(:, REAL_FIELD_Y_REF)
-        state%normal_ref_x = state_real(:, REAL_FIELD_NORMAL_X)
-        state%normal_ref_y = state_real(:, REAL_FIELD_NORMAL_Y)
-        state%normal_x = state%normal_ref_x
-        state%normal_y = state%normal_ref_y
-        state%kind = state_int(:, INT_FIELD_KIND)
-        state%id = state_int(:, INT_FIELD_ID)
+        integer, intent(in) :: n_active, next_id
+        integer :: n
+        n = n_active
+        call allocate_state(state, size(state_real, 1), n)
+        state%next_id = next_id
+        state%x(1:n) = state_real(1:n, REAL_FIELD_X)
+        state%y(1:n) = state_real(1:n, REAL_FIELD_Y)
+        state%u(1:n) = state_real(1:n, REAL_FIELD_U)
+        state%v(1:n) = state_real(1:n, REAL_FIELD_V)
+        state%rho(1:n) = state_real(1:n, REAL_FIELD_RHO)
+        state%p(1:n) = state_real(1:n, REAL_FIELD_P)
+        state%m(1:n) = state_real(1:n, REAL_FIELD_M)
+        state%x_ref(1:n) = state_real(1:n, REAL_FIELD_X_REF)
+        state%y_ref(1:n) = state_real(1:n, REAL_FIELD_Y_REF)
+        state%normal_ref_x(1:n) = state_real(1:n, REAL_FIELD_NORMAL_X)
+        state%normal_ref_y(1:n) = state_real(1:n, REAL_FIELD_NORMAL_Y)
+        state%normal_x(1:n) = state%normal_ref_x(1:n)
+        state%normal_y(1:n) = state%normal_ref_y(1:n)
+        state%kind(1:n) = state_int(1:n, INT_FIELD_KIND)
+        state%id(1:n) = state_int(1:n, INT_FIELD_ID)
     end subroutine state_from_arrays
 
+    !> Rows 1 .. state%n; the rest of the arrays is left as it was.
     subroutine state_to_arrays(state, state_real, state_int)
         type(particle_state_t), intent(in) :: state
         real(wp), intent(inout) :: state_real(:, :)
         integer, intent(inout) :: state_int(:, :)
-        state_real(:, REAL_FIELD_X) = state%x
-        state_real(:, REAL_FIELD_Y) = state%y
-        state_real(:, REAL_FIELD_U) = state%u
-        state_real(:, REAL_FIELD_V) = state%v
-        state_real(:, REAL_FIELD_RHO) = state%rho
-        state_real(:, REAL_FIELD_P) = state%p
-        state_real(:, REAL_FIELD_M) = state%m
-        state_real(:, REAL_FIELD_X_REF) = state%x_ref
-        state_real(:, REAL_FIELD_Y_REF) = state%y_ref
-        state_real(:, REAL_FIELD_NORMAL_X) = state%normal_ref_x
-        state_real(:, REAL_FIELD_NORMAL_Y) = state%normal_ref_y
-        state_int(:, INT_FIELD_KIND) = state%kind
-        state_int(:, INT_FIELD_ID) = state%id
+        integer :: n
+        n = state%n
+        state_real(1:n, REAL_FIELD_X) = state%x(1:n)
+        state_real(1:n, REAL_FIELD_Y) = state%y(1:n)
+        state_real(1:n, REAL_FIELD_U) = state%u(1:n)
+        state_real(1:n, REAL_FIELD_V) = state%v(1:n)
+        state_real(1:n, REAL_FIELD_RHO) = state%rho(1:n)
+        state_real(1:n, REAL_FIELD_P) = state%p(1:n)
+        state_real(1:n, REAL_FIELD_M) = state%m(1:n)
+        state_real(1:n, REAL_FIELD_X_REF) = state%x_ref(1:n)
+        state_real(1:n, REAL_FIELD_Y_REF) = state%y_ref(1:n)
+        state_real(1:n, REAL_FIELD_NORMAL_X) = state%normal_ref_x(1:n)
+        state_real(1:n, REAL_FIELD_NORMAL_Y) = state%normal_ref_y(1:n)
+        state_int(1:n, INT_FIELD_KIND) = state%kind(1:n)
+        state_int(1:n, INT_FIELD_ID) = state%id(1:n)
     end subroutine state_to_arrays
 
 end module sph_facade

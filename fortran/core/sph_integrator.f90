@@ -7,7 +7,7 @@ module sph_integrator
     use sph_kinds, only: wp
     use sph_scheme, only: scheme_t, REINIT_OFF, STATUS_OK, STATUS_NON_FINITE, &
                           STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_STOP_REQUESTED
-    use sph_particles, only: particle_state_t, permute_state, index_particle_kinds, &
+    use sph_particles, only: particle_state_t, permute_state, index_particle_kinds, drop_retired, &
                              KIND_FLUID, KIND_WALL
     use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic, merge_boxes, &
                              bounding_box
@@ -79,8 +79,9 @@ contains
         real(wp), intent(inout), optional :: binning_seconds, sort_seconds
         real(wp) :: started, binned
         started = wall_clock()
-        call wrap_periodic(cells, state%x, state%y)
-        call sort_into_cells(cells, state%x, state%y, status, &
+        call drop_retired(state)
+        call wrap_periodic(cells, state%x(1:state%n), state%y(1:state%n))
+        call sort_into_cells(cells, state%x(1:state%n), state%y(1:state%n), status, &
                              cells%search_radius + cell_skin(scheme, max_speed), &
                              extent_lo, extent_hi)
         if (status /= 0) return
@@ -361,7 +362,8 @@ contains
         type(particle_state_t), intent(in) :: state
         integer, intent(in) :: kind
         real(wp), intent(out) :: lo(2), hi(2)
-        call bounding_box(pack(state%x, state%kind == kind), pack(state%y, state%kind == kind), &
+        call bounding_box(pack(state%x(1:state%n), state%kind(1:state%n) == kind), &
+                          pack(state%y(1:state%n), state%kind(1:state%n) == kind), &
                           lo, hi)
     end subroutine kind_extent
 

@@ -2,15 +2,23 @@
 !> with each particle through every sort, so callers can always find their particles.
 module sph_particles
     use sph_kinds, only: wp
-    use sph_codes, only: KIND_FLUID, KIND_WALL, KIND_BODY
+    use sph_codes, only: KIND_FLUID, KIND_WALL, KIND_BODY, KIND_RETIRED
     implicit none
     private
 
-    public :: particle_state_t, KIND_FLUID, KIND_WALL, KIND_BODY
+    public :: particle_state_t, KIND_FLUID, KIND_WALL, KIND_BODY, KIND_RETIRED
     public :: allocate_state, permute_state, index_particle_kinds
+    public :: append_particle, retire_particle, drop_retired
 
+    !> Every array has room for `capacity` particles, of which 1 .. n are in use: body
+    !> laws create particles (append_particle) and retire them (retire_particle) inside
+    !> the step loop, and the next cell sort drops the retired (drop_retired).
     type :: particle_state_t
         integer :: n = 0
+        integer :: capacity = 0
+        ! the id the next created particle gets, and the retired not yet dropped
+        integer :: next_id = 0
+        integer :: n_retired = 0
         integer :: n_fluid = 0, n_boundary = 0, n_body = 0
         real(wp), allocatable :: x(:), y(:), u(:), v(:), rho(:), p(:), m(:)
         ! boundary particles: body-frame reference position and unit normal (into
@@ -42,10 +50,15 @@ module sph_particles
 
 contains
 
-    subroutine allocate_state(state, n)
+    !> Room for n particles; n_active of them in use (all, if absent).
+    subroutine allocate_state(state, n, n_active)
         type(particle_state_t), intent(inout) :: state
         integer, intent(in) :: n
+        integer, intent(in), optional :: n_active
+        state%capacity = n
         state%n = n
+        if (present(n_active)) state%n = n_active
+        state%n_retired = 0
         allocate (state%x(n), state%y(n), state%u(n), state%v(n), state%rho(n), state%p(n))
         allocate (state%m(n), state%x_ref(n), state%y_ref(n), state%ax(n), state%ay(n))
         allocate (state%normal_ref_x(n), state%normal_ref_y(n))
@@ -125,6 +138,88 @@ contains
         end subroutine permute_int
     end subroutine permute_state
 
+    !> A new particle at position n + 1 with the next id, its fields zero but for the
+    !> id; i = 0 if the state is full. The caller sets kind, position and the rest.
+    subroutine append_particle(state, i)
+        type(particle_state_t), intent(inout) :: state
+        integer, intent(out) :: i
+        if (state%n >= state%capacity) then
+            i = 0
+            return
+        end if
+        state%n = state%n + 1
+        i = state%n
+        state%x(i) = 0.0_wp
+        state%y(i) = 0.0_wp
+        state%u(i) = 0.0_wp
+        state%v(i) = 0.0_wp
+        state%rho(i) = 0.0_wp
+        state%p(i) = 0.0_wp
+        state%m(i) = 0.0_wp
+        state%x_ref(i) = 0.0_wp
+        state%y_ref(i) = 0.0_wp
+        state%normal_ref_x(i) = 0.0_wp
+        state%normal_ref_y(i) = 0.0_wp
+        state%normal_x(i) = 0.0_wp
+        state%normal_y(i) = 0.0_wp
+        state%ax(i) = 0.0_wp
+        state%ay(i) = 0.0_wp
+        state%kind(i) = KIND_RETIRED
+        state%id(i) = state%next_id
+        state%next_id = state%next_id + 1
+    end subroutine append_particle
+
+    !> Mark particle i for removal by the next sort. Until then it must not be
+    !> evaluated: retire particles only just before a cell sort.
+    subroutine retire_particle(state, i)
+        type(particle_state_t), intent(inout) :: state
+        integer, intent(in) :: i
+        if (state%kind(i) == KIND_RETIRED) return
+        state%kind(i) = KIND_RETIRED
+        state%n_retired = state%n_retired + 1
+    end subroutine retire_particle
+
+    !> Move every retired particle out of 1 .. n (the last particles in use fill the
+    !> gaps; the sort that follows restores the order). Nothing to do costs one test.
+    subroutine drop_retired(state)
+        type(particle_state_t), intent(inout) :: state
+        integer :: i
+        if (state%n_retired == 0) return
+        i = 1
+        do while (i <= state%n)
+            if (state%kind(i) == KIND_RETIRED) then
+                call copy_particle(state, state%n, i)
+                state%n = state%n - 1
+            else
+                i = i + 1
+            end if
+        end do
+        state%n_retired = 0
+    end subroutine drop_retired
+
+    !> The persistent fields of particle from into particle to (as permute_state
+    !> carries them).
+    subroutine copy_particle(state, from, to)
+        type(particle_state_t), intent(inout) :: state
+        integer, intent(in) :: from, to
+        state%x(to) = state%x(from)
+        state%y(to) = state%y(from)
+        state%u(to) = state%u(from)
+        state%v(to) = state%v(from)
+        state%rho(to) = state%rho(from)
+        state%m(to) = state%m(from)
+        state%x_ref(to) = state%x_ref(from)
+        state%y_ref(to) = state%y_ref(from)
+        state%normal_ref_x(to) = state%normal_ref_x(from)
+        state%normal_ref_y(to) = state%normal_ref_y(from)
+        state%normal_x(to) = state%normal_x(from)
+        state%normal_y(to) = state%normal_y(from)
+        state%ax(to) = state%ax(from)
+        state%ay(to) = state%ay(from)
+        state%kind(to) = state%kind(from)
+        state%id(to) = state%id(from)
+    end subroutine copy_particle
+
     !> Rebuild the index lists by kind, the fluid mask used to drop fluid-only terms
     !> without a branch in the pair loop, and the running fluid count.
     subroutine index_particle_kinds(state)
@@ -135,7 +230,9 @@ contains
         state%n_body = 0
         do i = 1, state%n
             state%fluid_before(i) = state%n_fluid
-            if (state%kind(i) == KIND_FLUID) then
+            if (state%kind(i) == KIND_RETIRED) then
+                state%fluid_weight(i) = 0.0_wp
+            else if (state%kind(i) == KIND_FLUID) then
                 state%n_fluid = state%n_fluid + 1
                 state%fluid_index(state%n_fluid) = i
                 state%fluid_weight(i) = 1.0_wp

@@ -38,10 +38,10 @@ contains
         ! which the step loop has from the corrector and the body motion
         call sort_particles(state, cells, scheme, 0.0_wp, status)
         if (status /= 0) return
-        call bounding_box(state%x, state%y, extent_lo, extent_hi)
+        call bounding_box(state%x(1:state%n), state%y(1:state%n), extent_lo, extent_hi)
         started = wall_clock()
         do k = 1, n_repeat
-            call sort_into_cells(cells, state%x, state%y, status, &
+            call sort_into_cells(cells, state%x(1:state%n), state%y(1:state%n), status, &
                                  cells%search_radius + cell_skin(scheme, 0.0_wp), &
                                  extent_lo, extent_hi)
             if (status /= 0) return

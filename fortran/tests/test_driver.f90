@@ -6,13 +6,14 @@ program test_driver
                            kernel_value, kernel_support_factor
     use sph_eos, only: tait_pressure, tait_density
     use sph_diagnostics, only: count_neighbours, gradient_moments
-    use sph_particles, only: particle_state_t, allocate_state, KIND_FLUID
+    use sph_particles, only: particle_state_t, allocate_state, append_particle, &
+                             retire_particle, KIND_FLUID
     use sph_cell_list, only: cell_list_t, allocate_cell_list
     use sph_scheme, only: scheme_t, DIFFUSION_ANTUONO, STATUS_OK
     use sph_motion, only: motion_t
     use sph_probes, only: probe_set_t, PROBE_KINETIC_ENERGY, PROBE_ELASTIC_ENERGY, &
                           PROBE_VISCOUS_DISSIPATION, PROBE_DIFFUSIVE_DISSIPATION
-    use sph_integrator, only: run_clock_t, run_report_t, advance_to
+    use sph_integrator, only: run_clock_t, run_report_t, advance_to, sort_particles
     implicit none
 
     integer :: n_failed = 0, n_passed = 0
@@ -27,6 +28,7 @@ program test_driver
     call collect_equation_of_state()
     call collect_periodic_conservation()
     call collect_energy_budget()
+    call collect_created_and_retired()
 
     write (*, '(i0, " passed, ", i0, " failed")') n_passed, n_failed
     if (n_failed > 0) error stop 1
@@ -223,22 +225,101 @@ contains
         call check(clock%budget(4) == 0.0_wp, 'no wall, no wall work', clock%budget(4))
     end subroutine collect_energy_budget
 
+    !> The periodic box with room for 10 more: 3 particles created and 5 retired (one
+    !> of them just created), then a cell sort. The retired are gone, the created kept
+    !> with new ids, every survivor keeps its fields, ids stay unique; a state that is
+    !> full creates nothing; the step loop runs on the new count.
+    subroutine collect_created_and_retired()
+        type(particle_state_t) :: state
+        type(cell_list_t) :: cells
+        type(scheme_t) :: scheme
+        type(motion_t) :: motion
+        type(probe_set_t) :: probes
+        type(run_clock_t) :: clock
+        type(run_report_t) :: report
+        integer, parameter :: n0 = 900
+        integer :: created(3), k, i, status, extra_slot
+        integer, allocatable :: ids(:)
+        real(wp) :: x_of_id(0:n0 + 2), mass0
+        logical :: fields_kept, ids_unique
+
+        print '(a)', 'particles: created and retired inside the core, dropped by the sort'
+        call periodic_box(state, cells, scheme, 1.0_wp, room=10)
+        do k = 1, 3
+            call append_particle(state, created(k))
+            state%kind(created(k)) = KIND_FLUID
+            state%x(created(k)) = 0.31_wp + 0.1_wp * k
+            state%y(created(k)) = 0.52_wp
+            state%rho(created(k)) = 1000.0_wp
+            state%m(created(k)) = state%m(1)
+        end do
+        call check(state%n == n0 + 3 .and. all(state%id(created) == [n0, n0 + 1, n0 + 2]), &
+                   'created particles take the next ids', real(state%n, wp))
+        do k = 1, 4
+            call retire_particle(state, 100 * k)
+        end do
+        call retire_particle(state, created(2))
+        call retire_particle(state, created(2))     ! twice: counted once
+        x_of_id = -1.0_wp
+        do i = 1, state%n
+            if (state%kind(i) == KIND_FLUID) x_of_id(state%id(i)) = state%x(i)
+        end do
+        call sort_particles(state, cells, scheme, 0.0_wp, status)
+        ids = state%id(1:state%n)
+        fields_kept = .true.
+        do i = 1, state%n
+            fields_kept = fields_kept .and. state%x(i) == x_of_id(state%id(i))
+        end do
+        ids_unique = .true.
+        do i = 1, size(ids)
+            ids_unique = ids_unique .and. count(ids == ids(i)) == 1
+        end do
+        call check(status == 0 .and. state%n == n0 - 2 .and. state%n_fluid == n0 - 2, &
+                   'sort drops the retired', real(state%n, wp))
+        call check(.not. any(ids == 99 .or. ids == 199 .or. ids == 299 .or. ids == 399 &
+                             .or. ids == n0 + 1) .and. any(ids == n0) .and. any(ids == n0 + 2), &
+                   'the retired ids are gone, the created kept', 0.0_wp)
+        call check(fields_kept .and. ids_unique, 'survivors keep their fields; ids unique', 0.0_wp)
+        do k = 1, 20
+            call append_particle(state, extra_slot)
+            if (extra_slot == 0) exit
+            state%kind(extra_slot) = KIND_FLUID
+            state%x(extra_slot) = 0.05_wp + 0.07_wp * k
+            state%y(extra_slot) = 0.93_wp
+            state%rho(extra_slot) = 1000.0_wp
+            state%m(extra_slot) = state%m(1)
+        end do
+        ! 12 free rows: the 13th creation fails
+        call check(k == 13 .and. state%n == state%capacity .and. extra_slot == 0, &
+                   'a full state creates nothing', real(k, wp))
+        mass0 = sum(state%m(1:state%n))
+        call advance_to(state, cells, scheme, motion, probes, clock, 0.01_wp, report)
+        call check(report%status == STATUS_OK .and. report%n_steps > 3 .and. &
+                   abs(sum(state%m(1:state%n)) - mass0) <= 1.0e-14_wp * mass0, &
+                   'the step loop runs on the new count', real(report%n_steps, wp))
+    end subroutine collect_created_and_retired
+
     !> 30 x 30 fluid particles in the doubly periodic unit box, jittered by 0.1 dx, with
     !> random velocities of up to speed / 2 and density within 0.5 % of rho0; the scheme
     !> with artificial viscosity and Antuono diffusion, no gravity.
-    subroutine periodic_box(state, cells, scheme, speed)
+    !> room: particles the state has room for beyond the box's (default none).
+    subroutine periodic_box(state, cells, scheme, speed, room)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(inout) :: cells
         type(scheme_t), intent(inout) :: scheme
         real(wp), intent(in) :: speed
+        integer, intent(in), optional :: room
         integer, parameter :: side = 30, n = side * side
         real(wp), parameter :: dx = 1.0_wp / side
         real(wp) :: jitter(n, 4)
-        integer :: i, j, k, status
+        integer :: i, j, k, status, extra
 
         call random_seed_fixed()
         call random_number(jitter)
-        call allocate_state(state, n)
+        extra = 0
+        if (present(room)) extra = room
+        call allocate_state(state, n + extra, n)
+        state%next_id = n
         do j = 1, side
             do i = 1, side
                 k = i + side * (j - 1)
@@ -246,24 +327,24 @@ contains
                 state%y(k) = (j - 0.5_wp + 0.2_wp * (jitter(k, 2) - 0.5_wp)) * dx
             end do
         end do
-        state%u = speed * (jitter(:, 3) - 0.5_wp)
-        state%v = speed * (jitter(:, 4) - 0.5_wp)
-        state%rho = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
-        state%m = 1000.0_wp * dx * dx
-        state%x_ref = 0.0_wp
-        state%y_ref = 0.0_wp
-        state%normal_ref_x = 0.0_wp
-        state%normal_ref_y = 0.0_wp
-        state%normal_x = 0.0_wp
-        state%normal_y = 0.0_wp
-        state%kind = KIND_FLUID
-        state%id = [(k, k = 0, n - 1)]
+        state%u(1:n) = speed * (jitter(:, 3) - 0.5_wp)
+        state%v(1:n) = speed * (jitter(:, 4) - 0.5_wp)
+        state%rho(1:n) = 1000.0_wp * (1.0_wp + 0.01_wp * (jitter(:, 1) - 0.5_wp))
+        state%m(1:n) = 1000.0_wp * dx * dx
+        state%x_ref(1:n) = 0.0_wp
+        state%y_ref(1:n) = 0.0_wp
+        state%normal_ref_x(1:n) = 0.0_wp
+        state%normal_ref_y(1:n) = 0.0_wp
+        state%normal_x(1:n) = 0.0_wp
+        state%normal_y(1:n) = 0.0_wp
+        state%kind(1:n) = KIND_FLUID
+        state%id(1:n) = [(k, k = 0, n - 1)]
         scheme%h = 1.5_wp * dx
         scheme%c0 = 10.0_wp
         scheme%gravity = 0.0_wp
         scheme%alpha = 0.05_wp
         scheme%diffusion = DIFFUSION_ANTUONO
-        call allocate_cell_list(cells, n, 2.0_wp * scheme%h, &
+        call allocate_cell_list(cells, n + extra, 2.0_wp * scheme%h, &
                                 [0.0_wp, 0.0_wp], [1.0_wp, 1.0_wp], [.true., .true.], status)
     end subroutine periodic_box
 

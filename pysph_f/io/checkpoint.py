@@ -26,6 +26,9 @@ CLOCK_KEYS = ("t", "step", "steps_since_reinit", "next_probe_time")
 #: the energy budget's time integrals (Solver.budget); a checkpoint written before
 #: they existed continues from zero
 BUDGET_KEY = "budget"
+#: the id the next particle the core creates gets; a checkpoint written before
+#: particles could be created continues from the largest id in it
+NEXT_ID_KEY = "next_id"
 
 
 @dataclass
@@ -51,6 +54,8 @@ def write_checkpoint(path: Path, checkpoint: Checkpoint) -> None:
             file.attrs[key] = checkpoint.clock[key]
         file.attrs[BUDGET_KEY] = np.asarray(checkpoint.clock.get(BUDGET_KEY, np.zeros(4)),
                                             dtype=float)
+        if NEXT_ID_KEY in checkpoint.clock:
+            file.attrs[NEXT_ID_KEY] = int(checkpoint.clock[NEXT_ID_KEY])
         probes = file.create_group("probes")
         probes.create_dataset("time", data=checkpoint.probe_times)
         probes.create_dataset("values", data=checkpoint.probe_values)
@@ -67,6 +72,8 @@ def read_checkpoint(path: Path) -> Checkpoint:
         clock = {key: file.attrs[key].item() for key in CLOCK_KEYS}
         clock[BUDGET_KEY] = file.attrs[BUDGET_KEY].tolist() if BUDGET_KEY in file.attrs \
             else [0.0] * 4
+        if NEXT_ID_KEY in file.attrs:
+            clock[NEXT_ID_KEY] = int(file.attrs[NEXT_ID_KEY])
         probes = file["probes"]
         return Checkpoint(particles=particles, clock=clock,
                           probe_times=probes["time"][...], probe_values=probes["values"][...],

@@ -115,10 +115,17 @@ class Scene(ABC):
             checks.number("probe_interval", probe_interval, positive=True, unit="s")
         if particles is None:  # refuse what this machine cannot hold before building it
             run_size.check_particle_memory(self)
-        return Solver(self.initial_particles(progress) if particles is None else particles,
-                      self.scheme, self.dx, self.c0, self.domain(),
+            particles = self.initial_particles(progress)
+        return Solver(particles, self.scheme, self.dx, self.c0, self.domain(),
                       gravity=(0.0, -self.gravity), motion=self.motion(),
-                      probes=self.probes(), probe_interval=interval)
+                      probes=self.probes(), probe_interval=interval,
+                      capacity=self.particle_capacity(particles))
+
+    def particle_capacity(self, particles: ParticleSet) -> int:
+        """Rows the core's state has room for: the particles given, unless the scene's
+        bodies create particles during the run (a deforming section sizes it from its
+        largest section)."""
+        return len(particles.x)
 
     def warnings(self) -> list[str]:
         """Non-fatal concerns about the parameters (for example a low sound speed)."""
