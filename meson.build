@@ -39,6 +39,7 @@ core_sources = templated_sources + files(
   'fortran/core/sph_particles.f90',
   'fortran/core/sph_cell_list.f90',
   'fortran/core/sph_stop_signal.f90',
+  'fortran/core/sph_section.f90',
   'fortran/core/sph_motion.f90',
   'fortran/core/sph_loads.f90',
   'fortran/core/sph_density_filter.f90',

@@ -6,7 +6,7 @@
 
 subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
                    n_int_options, n_real_options, int_options, real_options, &
-                   n_motion_params, motion_params, n_table, table_t, table_q, &
+                   n_motion_params, motion_params, n_table, table_t, n_table_q, table_q, &
                    n_probes, n_probe_slots, n_geometry, probe_kind, probe_geometry, &
                    n_int_clock, n_real_clock, int_clock, real_clock, t_target, &
                    max_samples, sample_times, sample_values, n_int_report, n_real_report, &
@@ -33,9 +33,10 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     integer(c_int), intent(in) :: n_int_options, n_real_options, n_motion_params
     integer(c_int), intent(in) :: int_options(n_int_options)
     real(c_double), intent(in) :: real_options(n_real_options)
-    integer(c_int), intent(in) :: n_table
+    integer(c_int), intent(in) :: n_table, n_table_q
     real(c_double), intent(in) :: motion_params(n_motion_params)
-    real(c_double), intent(in) :: table_t(n_table), table_q(3 * n_table)
+    ! a rigid table: X, Y, theta at each time; a deforming section: its table
+    real(c_double), intent(in) :: table_t(n_table), table_q(n_table_q)
     ! n_probes of the n_probe_slots (>= 1, so that no array is empty) are in use
     integer(c_int), intent(in) :: n_probes, n_probe_slots, n_geometry, max_samples
     integer(c_int), intent(in) :: probe_kind(n_probe_slots)
@@ -56,6 +57,7 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     !f2py integer, intent(hide), depend(real_options) :: n_real_options = len(real_options)
     !f2py integer, intent(hide), depend(motion_params) :: n_motion_params = len(motion_params)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
+    !f2py integer, intent(hide), depend(table_q) :: n_table_q = len(table_q)
     !f2py integer, intent(hide), depend(probe_kind) :: n_probe_slots = len(probe_kind)
     !f2py integer, intent(hide), depend(probe_geometry) :: n_geometry = shape(probe_geometry, 1)
     !f2py integer, intent(hide), depend(int_clock) :: n_int_clock = len(int_clock)
@@ -88,7 +90,7 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
                                     int_clock(INT_CLOCK_NEXT_ID))) return
     if (.not. probes_are_valid()) return
     call set_motion(motion, int_options(INT_OPTION_MOTION_LAW), motion_params, &
-                    int_options(INT_OPTION_RAMP_SHAPE), table_t, reshape(table_q, [3, n_table]))
+                    int_options(INT_OPTION_RAMP_SHAPE), table_t, table_q)
     if (.not. motion_is_valid(motion)) return
 
     call scheme_from_options(scheme, int_options, real_options)
@@ -161,20 +163,21 @@ end subroutine advance
 ! The prescribed motion at the given times: (X, Y, theta) and their first two time
 ! derivatives, as the step loop evaluates them (tests of the Python mirror).
 subroutine motion_samples(n, motion_law, n_motion_params, motion_params, ramp_shape, n_table, &
-                          table_t, table_q, times, q, dq, ddq, status)
+                          table_t, n_table_q, table_q, times, q, dq, ddq, status)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_codes, only: MOTION_PARAM_COUNT, STATUS_INVALID_INPUT, STATUS_OK
     use sph_motion, only: motion_t, motion_is_valid, set_motion, prepare_motion, &
                           evaluate_motion
     implicit none
-    integer(c_int), intent(in) :: n, motion_law, ramp_shape, n_table, n_motion_params
+    integer(c_int), intent(in) :: n, motion_law, ramp_shape, n_table, n_table_q, n_motion_params
     real(c_double), intent(in) :: motion_params(n_motion_params)
-    real(c_double), intent(in) :: table_t(n_table), table_q(3 * n_table)
+    real(c_double), intent(in) :: table_t(n_table), table_q(n_table_q)
     real(c_double), intent(in) :: times(n)
     real(c_double), intent(out) :: q(3 * n), dq(3 * n), ddq(3 * n)
     integer(c_int), intent(out) :: status
     !f2py integer, intent(hide), depend(times) :: n = len(times)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
+    !f2py integer, intent(hide), depend(table_q) :: n_table_q = len(table_q)
     !f2py integer, intent(hide), depend(motion_params) :: n_motion_params = len(motion_params)
     type(motion_t) :: motion
     integer :: k
@@ -184,8 +187,7 @@ subroutine motion_samples(n, motion_law, n_motion_params, motion_params, ramp_sh
     ddq = 0
     status = STATUS_INVALID_INPUT
     if (n_motion_params /= MOTION_PARAM_COUNT) return
-    call set_motion(motion, motion_law, motion_params, ramp_shape, table_t, &
-                    reshape(table_q, [3, n_table]))
+    call set_motion(motion, motion_law, motion_params, ramp_shape, table_t, table_q)
     if (.not. motion_is_valid(motion)) return
     call prepare_motion(motion)
     do k = 1, n

@@ -69,6 +69,8 @@ module sph_codes
     integer(ip), parameter :: MOTION_NONE = 0
     integer(ip), parameter :: MOTION_HARMONIC = 1
     integer(ip), parameter :: MOTION_TABLE = 2
+    ! a hull section whose contour deforms (sph_section): the 2D+t ship
+    integer(ip), parameter :: MOTION_DEFORMING_SECTION = 3
     integer(ip), parameter :: RAMP_SMOOTHSTEP = 0    ! r = s^3 (10 - 15 s + 6 s^2), C2 at both ends
     integer(ip), parameter :: RAMP_HALF_COSINE = 1   ! r = (1 - cos(pi s)) / 2, C1 only
 
@@ -79,6 +81,14 @@ module sph_codes
     integer(ip), parameter :: MOTION_PARAM_OMEGA = 7        ! angular frequencies of X, Y, theta
     integer(ip), parameter :: MOTION_PARAM_PHASE = 10       ! phases of X, Y, theta
     integer(ip), parameter :: MOTION_PARAM_COUNT = 12
+    ! the same array for a deforming section (sph_section, set_section): its table's
+    ! heights, the layers and slots of its particles, their spacing, mass and density
+    integer(ip), parameter :: MOTION_PARAM_SECTION_LEVELS = 1
+    integer(ip), parameter :: MOTION_PARAM_SECTION_LAYERS = 2
+    integer(ip), parameter :: MOTION_PARAM_SECTION_SLOTS = 3
+    integer(ip), parameter :: MOTION_PARAM_SECTION_SPACING = 4
+    integer(ip), parameter :: MOTION_PARAM_SECTION_MASS = 5
+    integer(ip), parameter :: MOTION_PARAM_SECTION_DENSITY = 6
 
     ! status returned by the core
     integer(ip), parameter :: STATUS_OK = 0

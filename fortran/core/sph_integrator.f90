@@ -6,13 +6,14 @@
 module sph_integrator
     use sph_kinds, only: wp
     use sph_scheme, only: scheme_t, REINIT_OFF, STATUS_OK, STATUS_NON_FINITE, &
-                          STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_STOP_REQUESTED
+                          STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_STOP_REQUESTED, &
+                          STATUS_INVALID_INPUT
     use sph_particles, only: particle_state_t, permute_state, index_particle_kinds, drop_retired, &
                              KIND_FLUID, KIND_WALL
     use sph_cell_list, only: cell_list_t, sort_into_cells, wrap_periodic, merge_boxes, &
                              bounding_box
     use sph_rates, only: compute_rates, refresh_pressure
-    use sph_motion, only: motion_t, move_bodies, prepare_motion, evaluate_motion
+    use sph_motion, only: motion_t, move_bodies, prepare_motion, evaluate_motion, claim_body_slots
     use sph_density_filter, only: filter_density
     use sph_probes, only: probe_set_t, sample_probes, probes_track_energy
     use sph_loads, only: fluid_load
@@ -119,7 +120,8 @@ contains
         real(wp) :: budget_rates(4), dissipation(3)
         real(wp) :: started
         logical :: all_finite, track_energy, probes_due
-        integer :: sort_status, bad
+        integer :: sort_status, bad, body_status
+        logical :: slots_valid
 
         dt_floor = scheme%dt_collapse_ratio * scheme%cfl * scheme%h / scheme%c0
         track_energy = probes_track_energy(probes)
@@ -128,13 +130,23 @@ contains
         ! the index lists, so that the first move_bodies places the bodies by their law
         ! and reports their extent and speed before the first sort
         call index_particle_kinds(state)
+        call claim_body_slots(motion, state, slots_valid)
+        if (.not. slots_valid) then
+            report%status = STATUS_INVALID_INPUT
+            return
+        end if
         call kind_extent(state, KIND_WALL, wall_lo, wall_hi)
         call kind_extent(state, KIND_FLUID, fluid_lo, fluid_hi)
         fluid_speed = fastest_fluid(state)
         do
             started = wall_clock()
-            call move_bodies(state, motion, clock%t, body_lo, body_hi, body_speed)
+            call move_bodies(state, motion, clock%t, body_lo, body_hi, body_speed, &
+                             creating=.true., status=body_status)
             report%motion_seconds = report%motion_seconds + (wall_clock() - started)
+            if (body_status /= STATUS_OK) then
+                report%status = body_status
+                return
+            end if
             extent_lo = wall_lo
             extent_hi = wall_hi
             call merge_boxes(extent_lo, extent_hi, fluid_lo, fluid_hi)
@@ -219,7 +231,7 @@ contains
             if (bad > 0) then
                 report%failed_id = state%id(bad)
                 call restore_old_state(state)
-                call move_bodies(state, motion, clock%t)
+                call move_bodies(state, motion, clock%t, creating=.true.)
                 return
             end if
             if (scheme%shifting /= SHIFTING_OFF) &

@@ -12,14 +12,19 @@ module sph_motion
     use sph_kinds, only: wp
     use sph_codes, only: MOTION_NONE, MOTION_HARMONIC, MOTION_TABLE, RAMP_SMOOTHSTEP, &
         RAMP_HALF_COSINE, MOTION_PARAM_PIVOT, MOTION_PARAM_RAMP_TIME, MOTION_PARAM_AMPLITUDE, &
-        MOTION_PARAM_OMEGA, MOTION_PARAM_PHASE, MOTION_PARAM_COUNT
+        MOTION_PARAM_OMEGA, MOTION_PARAM_PHASE, MOTION_PARAM_COUNT, MOTION_DEFORMING_SECTION, &
+        MOTION_PARAM_SECTION_LEVELS, MOTION_PARAM_SECTION_LAYERS, MOTION_PARAM_SECTION_SLOTS, &
+        MOTION_PARAM_SECTION_SPACING, MOTION_PARAM_SECTION_MASS, MOTION_PARAM_SECTION_DENSITY, &
+        STATUS_OK
     use sph_particles, only: particle_state_t
+    use sph_section, only: section_t, set_section, section_is_valid, place_section, claim_slots
     implicit none
     private
 
     public :: motion_t, MOTION_NONE, MOTION_HARMONIC, MOTION_TABLE
     public :: RAMP_SMOOTHSTEP, RAMP_HALF_COSINE
     public :: evaluate_motion, move_bodies, motion_is_valid, prepare_motion, set_motion
+    public :: claim_body_slots
     public :: body_to_world, world_to_body, body_direction
 
     real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
@@ -34,18 +39,30 @@ module sph_motion
         ! table: times and X, Y, theta at those times, and the spline's second
         ! derivatives there (prepare_motion)
         real(wp), allocatable :: table_t(:), table_q(:, :), table_curvature(:, :)
+        ! deforming section: its table and contour (sph_section)
+        type(section_t) :: section
     end type motion_t
 
 contains
 
     !> A law from flat parameters: params = pivot (2), ramp time, then amplitude, angular
-    !> frequency and phase of X, Y, theta (3 each); table_q(:, k) = X, Y, theta at
-    !> table_t(k).
+    !> frequency and phase of X, Y, theta (3 each); table_q = X, Y, theta at table_t(1),
+    !> then at table_t(2), ... A deforming section reads params and table_q as
+    !> set_section does (MOTION_PARAM_SECTION_* in sph_codes).
     subroutine set_motion(motion, law, params, ramp_shape, table_t, table_q)
         type(motion_t), intent(out) :: motion
         integer, intent(in) :: law, ramp_shape
-        real(wp), intent(in) :: params(MOTION_PARAM_COUNT), table_t(:), table_q(:, :)
+        real(wp), intent(in) :: params(MOTION_PARAM_COUNT), table_t(:), table_q(:)
         motion%law = law
+        if (law == MOTION_DEFORMING_SECTION) then
+            call set_section(motion%section, nint(params(MOTION_PARAM_SECTION_LEVELS)), &
+                             nint(params(MOTION_PARAM_SECTION_LAYERS)), &
+                             nint(params(MOTION_PARAM_SECTION_SLOTS)), &
+                             params(MOTION_PARAM_SECTION_SPACING), &
+                             params(MOTION_PARAM_SECTION_MASS), &
+                             params(MOTION_PARAM_SECTION_DENSITY), table_t, table_q)
+            return
+        end if
         motion%pivot = params(MOTION_PARAM_PIVOT:MOTION_PARAM_PIVOT + 1)
         motion%ramp_time = params(MOTION_PARAM_RAMP_TIME)
         motion%ramp_shape = ramp_shape
@@ -53,7 +70,11 @@ contains
         motion%omega = params(MOTION_PARAM_OMEGA:MOTION_PARAM_OMEGA + 2)
         motion%phase = params(MOTION_PARAM_PHASE:MOTION_PARAM_PHASE + 2)
         motion%table_t = table_t
-        motion%table_q = table_q
+        if (size(table_q) == 3 * size(table_t)) then
+            motion%table_q = reshape(table_q, [3, size(table_t)])
+        else
+            allocate (motion%table_q(0, 0))     ! motion_is_valid refuses a table law so
+        end if
     end subroutine set_motion
 
     pure logical function motion_is_valid(motion)
@@ -75,10 +96,23 @@ contains
                         all(motion%table_t(2:) > motion%table_t(:n - 1))
                 end if
             end if
+        case (MOTION_DEFORMING_SECTION)
+            motion_is_valid = section_is_valid(motion%section)
         case default
             motion_is_valid = .false.
         end select
     end function motion_is_valid
+
+    !> Before the step loop, with the state's index lists: the slots a deforming
+    !> section's particles hold; valid is false if one is out of range or taken twice.
+    subroutine claim_body_slots(motion, state, valid)
+        type(motion_t), intent(inout) :: motion
+        type(particle_state_t), intent(in) :: state
+        logical, intent(out) :: valid
+        valid = .true.
+        if (motion%law == MOTION_DEFORMING_SECTION) &
+            call claim_slots(motion%section, state, valid)
+    end subroutine claim_body_slots
 
     !> Once per call, before the step loop: the spline of a table law.
     subroutine prepare_motion(motion)
@@ -249,23 +283,44 @@ contains
     end function body_direction
 
     !> Place every body particle at time t: x = pivot + X + R(theta) (x_ref - pivot),
-    !> with the rigid-body velocity and acceleration at that point.
-    subroutine move_bodies(state, motion, t, extent_lo, extent_hi, max_speed)
+    !> with the rigid-body velocity and acceleration at that point; or on a deforming
+    !> section's contour, which with `creating` (at the start of a step, just before the
+    !> cell sort) also creates and retires particles, status STATUS_CAPACITY_EXCEEDED
+    !> if the state is full.
+    subroutine move_bodies(state, motion, t, extent_lo, extent_hi, max_speed, creating, status)
         type(particle_state_t), intent(inout) :: state
-        type(motion_t), intent(in) :: motion
+        type(motion_t), intent(inout) :: motion
         real(wp), intent(in) :: t
         !> bounding box of the moved particles (lo > hi without bodies) and their largest
         !> speed, for the cell sort and the time step
         real(wp), intent(out), optional :: extent_lo(2), extent_hi(2), max_speed
+        logical, intent(in), optional :: creating
+        integer, intent(out), optional :: status
         real(wp) :: q(3), dq(3), ddq(3), c, s, rx, ry, ref_x, ref_y
-        real(wp) :: lo_x, lo_y, hi_x, hi_y, speed2
-        integer :: k, i
+        real(wp) :: lo_x, lo_y, hi_x, hi_y, speed2, lo(2), hi(2), section_speed
+        integer :: k, i, section_status
+        logical :: may_create
 
         speed2 = 0.0_wp
         lo_x = huge(1.0_wp)
         lo_y = huge(1.0_wp)
         hi_x = -huge(1.0_wp)
         hi_y = -huge(1.0_wp)
+        if (present(status)) status = STATUS_OK
+        if (motion%law == MOTION_DEFORMING_SECTION) then
+            may_create = .false.
+            if (present(creating)) may_create = creating
+            lo = [lo_x, lo_y]
+            hi = [hi_x, hi_y]
+            section_speed = 0.0_wp
+            call place_section(state, motion%section, t, may_create, section_status, lo, hi, &
+                               section_speed)
+            if (present(status)) status = section_status
+            if (present(extent_lo)) extent_lo = lo
+            if (present(extent_hi)) extent_hi = hi
+            if (present(max_speed)) max_speed = section_speed
+            return
+        end if
         if (state%n_body > 0) then
             call evaluate_motion(motion, t, q, dq, ddq)
             c = cos(q(3))

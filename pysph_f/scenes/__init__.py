@@ -4,6 +4,7 @@ from .base import Scene
 from .dam_break import DamBreak, MartinMoyce
 from .hydrostatic import HydrostaticTank
 from .rotating_patch import RotatingPatch
+from .ship_section import ShipSection
 from .sloshing import SloshingTank
 
-__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "RotatingPatch", "Scene", "SloshingTank"]
+__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "RotatingPatch", "Scene", "ShipSection", "SloshingTank"]

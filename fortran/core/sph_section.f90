@@ -1,0 +1,314 @@
+!> A body whose contour deforms: the hull section of the 2D+t model of a slender
+!> ship (Colagrossi & Colicchio; SPEC section 5), in the transverse plane (y across,
+!> z up; the core's x and y).
+!>
+!> The contour is the half-breadth y = b(t, z), tabulated with its first two time
+!> derivatives on a grid of times and of fixed heights z_1 < ... < z_M (b = 0 where
+!> the plane holds no hull), and the keel's height z_keel(t). At time t each column is
+!> interpolated
+!> linearly in t, so that position, velocity and acceleration are continuous and the
+!> wall pressure, which takes the acceleration, carries no jump from the table. The
+!> contour is the polyline through (b(t, z_m), z_m) from the top level down to the
+!> keel, closed one level below it by a segment to just beyond the centre plane (a
+!> flat bottom and its mirror image); each vertex moves with the hull surface at its height, (b_t, 0), and
+!> accelerates with (b_tt, 0). Its normal (into the fluid) is recomputed from the
+!> polyline at each evaluation, not rotated.
+!>
+!> Body particles fill `layers` layers inside the contour, at depth (k - 1/2) dx
+!> (beyond the centre plane where the section is thinner: at the stem the section's
+!> particles stand where the centre plane's wall would), on slots at arc length
+!> (i - 1/2) dx from the top. A vertical side keeps its particles at their heights;
+!> as the section widens the contour lengthens at its end beyond the centre plane,
+!> where no fluid is, and the new slots come into use there, a particle created for
+!> each; where it narrows, particles are retired there. Below the keel the centre plane is a fixed wall. Particles are
+!> created and retired only at the start of a step (`creating`), so that a failed
+!> step, which restores the state of that start, finds the set it started with. A
+!> particle keeps its slot in x_ref (i) and y_ref (k).
+module sph_section
+    use sph_kinds, only: wp
+    use sph_codes, only: KIND_BODY, STATUS_OK, STATUS_CAPACITY_EXCEEDED
+    use sph_particles, only: particle_state_t, append_particle, retire_particle
+    implicit none
+    private
+
+    public :: section_t, set_section, section_is_valid, place_section, claim_slots
+
+    type :: section_t
+        integer :: n_times = 0, n_levels = 0, n_layers = 0, n_slots = 0
+        real(wp) :: spacing = 0.0_wp, particle_mass = 0.0_wp, rest_density = 0.0_wp
+        ! times (n_times) and heights (n_levels), both increasing; the keel's height
+        ! at each time
+        real(wp), allocatable :: times(:), levels(:), keel(:)
+        ! b, b_t, b_tt at (level, time)
+        real(wp), allocatable :: b(:, :), b_t(:, :), b_tt(:, :)
+        ! the contour at the last evaluation, vertex 1 at the top: y, velocity and
+        ! acceleration of y, arc length from the top, unit normal into the fluid
+        real(wp), allocatable :: vertex_y(:), vertex_z(:), vertex_v(:), vertex_a(:)
+        real(wp), allocatable :: arc(:), normal_y(:), normal_z(:)
+        ! vertices of the contour in use: from the top level to one below the keel
+        integer :: n_vertices = 0
+        ! slot_used(i, k): a particle holds slot i of layer k
+        logical, allocatable :: slot_used(:, :)
+    end type section_t
+
+contains
+
+    !> From the flat table of the facade: table_t = the times; table_values = the
+    !> heights (n_levels), the keel's height at each time (n_times), then b, b_t and
+    !> b_tt, each n_levels x n_times with the level running fastest.
+    subroutine set_section(section, n_levels, n_layers, n_slots, spacing, particle_mass, &
+                           rest_density, table_t, table_values)
+        type(section_t), intent(out) :: section
+        integer, intent(in) :: n_levels, n_layers, n_slots
+        real(wp), intent(in) :: spacing, particle_mass, rest_density
+        real(wp), intent(in) :: table_t(:), table_values(:)
+        integer :: nt, block, start
+        section%n_levels = n_levels
+        section%n_layers = n_layers
+        section%n_slots = n_slots
+        section%spacing = spacing
+        section%particle_mass = particle_mass
+        section%rest_density = rest_density
+        nt = size(table_t)
+        section%n_times = nt
+        if (n_levels < 2 .or. nt < 2 .or. n_layers < 1 .or. n_slots < 1) return
+        if (size(table_values) /= n_levels + nt + 3 * n_levels * nt) return
+        block = n_levels * nt
+        start = n_levels + nt
+        section%times = table_t
+        section%levels = table_values(1:n_levels)
+        section%keel = table_values(n_levels + 1:n_levels + nt)
+        section%b = reshape(table_values(start + 1:start + block), [n_levels, nt])
+        section%b_t = reshape(table_values(start + block + 1:start + 2 * block), [n_levels, nt])
+        section%b_tt = reshape(table_values(start + 2 * block + 1:start + 3 * block), &
+                               [n_levels, nt])
+        allocate (section%vertex_y(n_levels), section%vertex_z(n_levels))
+        allocate (section%vertex_v(n_levels), section%vertex_a(n_levels))
+        allocate (section%arc(n_levels), section%normal_y(n_levels), section%normal_z(n_levels))
+        allocate (section%slot_used(n_slots, n_layers))
+        section%slot_used = .false.
+    end subroutine set_section
+
+    pure logical function section_is_valid(section)
+        type(section_t), intent(in) :: section
+        section_is_valid = .false.
+        if (.not. allocated(section%b)) return
+        if (.not. (section%spacing > 0 .and. section%particle_mass > 0 .and. &
+                   section%rest_density > 0)) return
+        if (.not. all(section%times(2:) > section%times(:section%n_times - 1))) return
+        if (.not. all(section%levels(2:) > section%levels(:section%n_levels - 1))) return
+        if (.not. all(section%b >= 0.0_wp)) return     ! also refuses NaN
+        ! a keel above the lowest level, so that the contour closes on the centre plane
+        if (.not. all(section%keel > section%levels(1) .and. &
+                      section%keel <= section%levels(section%n_levels))) return
+        if (any(abs(section%b_t) > huge(1.0_wp)) .or. any(abs(section%b_tt) > huge(1.0_wp))) &
+            return
+        if (any(section%b_t /= section%b_t) .or. any(section%b_tt /= section%b_tt)) return
+        section_is_valid = .true.
+    end function section_is_valid
+
+    !> The contour at time t (clamped to the table's span: before it the first
+    !> section, at rest; after it the last).
+    subroutine evaluate_contour(section, t)
+        type(section_t), intent(inout) :: section
+        real(wp), intent(in) :: t
+        integer :: k, m, v, nt, nz, n_v
+        real(wp) :: f, ty, tz, length, ny, nz_, keel
+        nt = section%n_times
+        nz = section%n_levels
+        if (t <= section%times(1)) then
+            k = 1
+            f = 0.0_wp
+        else if (t >= section%times(nt)) then
+            k = nt - 1
+            f = 1.0_wp
+        else
+            k = 1
+            do while (section%times(k + 1) < t)
+                k = k + 1
+            end do
+            f = (t - section%times(k)) / (section%times(k + 1) - section%times(k))
+        end if
+        ! vertex 1 is the top level; the last, the first level below the keel, on the
+        ! centre plane
+        keel = (1.0_wp - f) * section%keel(k) + f * section%keel(k + 1)
+        n_v = 1
+        do while (section%levels(nz - n_v) >= keel)
+            n_v = n_v + 1
+        end do
+        n_v = n_v + 1
+        section%n_vertices = n_v
+        do v = 1, n_v
+            m = nz + 1 - v
+            section%vertex_z(v) = section%levels(m)
+            section%vertex_y(v) = (1.0_wp - f) * section%b(m, k) + f * section%b(m, k + 1)
+            if (t <= section%times(1) .or. t >= section%times(nt)) then
+                section%vertex_v(v) = 0.0_wp
+                section%vertex_a(v) = 0.0_wp
+            else
+                section%vertex_v(v) = (1.0_wp - f) * section%b_t(m, k) + f * section%b_t(m, k + 1)
+                section%vertex_a(v) = (1.0_wp - f) * section%b_tt(m, k) + f * section%b_tt(m, k + 1)
+            end if
+        end do
+        ! past the centre plane by the layers' depth, as the mirror image of the bottom
+        ! goes on: no gap between the bottom's particles and the centre plane's wall,
+        ! and new slots come into use where no fluid is
+        section%vertex_y(n_v) = -(section%n_layers + 0.5_wp) * section%spacing
+        section%vertex_v(n_v) = 0.0_wp
+        section%vertex_a(n_v) = 0.0_wp
+        section%arc(1) = 0.0_wp
+        section%normal_y = 0.0_wp
+        section%normal_z = 0.0_wp
+        do v = 1, n_v - 1
+            ty = section%vertex_y(v + 1) - section%vertex_y(v)
+            tz = section%vertex_z(v + 1) - section%vertex_z(v)
+            length = sqrt(ty * ty + tz * tz)
+            section%arc(v + 1) = section%arc(v) + length
+            ! the tangent runs down the contour: (-tz, ty) points into the fluid
+            section%normal_y(v) = section%normal_y(v) - tz / length
+            section%normal_z(v) = section%normal_z(v) + ty / length
+            section%normal_y(v + 1) = section%normal_y(v + 1) - tz / length
+            section%normal_z(v + 1) = section%normal_z(v + 1) + ty / length
+        end do
+        do v = 1, n_v
+            length = sqrt(section%normal_y(v)**2 + section%normal_z(v)**2)
+            ny = section%normal_y(v) / length
+            nz_ = section%normal_z(v) / length
+            section%normal_y(v) = ny
+            section%normal_z(v) = nz_
+        end do
+    end subroutine evaluate_contour
+
+    !> Position, velocity, acceleration and normal of slot i of layer k on the contour
+    !> last evaluated; in_use: whether the slot lies on the contour.
+    pure subroutine slot_state(section, i, k, y, z, v, a, normal_y, normal_z, in_use)
+        type(section_t), intent(in) :: section
+        integer, intent(in) :: i, k
+        real(wp), intent(out) :: y, z, v, a, normal_y, normal_z
+        logical, intent(out) :: in_use
+        real(wp) :: s, f, depth, norm
+        integer :: lo, hi, mid
+        s = (i - 0.5_wp) * section%spacing
+        depth = (k - 0.5_wp) * section%spacing
+        y = 0.0_wp
+        z = 0.0_wp
+        v = 0.0_wp
+        a = 0.0_wp
+        normal_y = 1.0_wp
+        normal_z = 0.0_wp
+        in_use = s < section%arc(section%n_vertices)
+        if (.not. in_use) return
+        lo = 1
+        hi = section%n_vertices
+        do while (hi - lo > 1)
+            mid = (lo + hi) / 2
+            if (section%arc(mid) <= s) then
+                lo = mid
+            else
+                hi = mid
+            end if
+        end do
+        f = (s - section%arc(lo)) / (section%arc(hi) - section%arc(lo))
+        normal_y = (1.0_wp - f) * section%normal_y(lo) + f * section%normal_y(hi)
+        normal_z = (1.0_wp - f) * section%normal_z(lo) + f * section%normal_z(hi)
+        norm = sqrt(normal_y**2 + normal_z**2)
+        normal_y = normal_y / norm
+        normal_z = normal_z / norm
+        y = (1.0_wp - f) * section%vertex_y(lo) + f * section%vertex_y(hi) - depth * normal_y
+        z = (1.0_wp - f) * section%vertex_z(lo) + f * section%vertex_z(hi) - depth * normal_z
+        v = (1.0_wp - f) * section%vertex_v(lo) + f * section%vertex_v(hi)
+        a = (1.0_wp - f) * section%vertex_a(lo) + f * section%vertex_a(hi)
+    end subroutine slot_state
+
+    !> Place the body particles on the contour at time t (x = y across, y = z up in
+    !> the core's coordinates). With `creating`, retire the particles whose slot has
+    !> left the hull and create those of slots that entered it; status is then
+    !> STATUS_CAPACITY_EXCEEDED if the state had no room left. The extent and the
+    !> largest speed are those of the particles placed.
+    subroutine place_section(state, section, t, creating, status, lo, hi, max_speed)
+        type(particle_state_t), intent(inout) :: state
+        type(section_t), intent(inout) :: section
+        real(wp), intent(in) :: t
+        logical, intent(in) :: creating
+        integer, intent(out) :: status
+        real(wp), intent(inout) :: lo(2), hi(2), max_speed
+        integer :: j, i, slot, layer, new
+        real(wp) :: y, z, v, a, ny, nz
+        logical :: in_use
+
+        status = STATUS_OK
+        call evaluate_contour(section, t)
+        ! the particles there are (their index lists are those of the last sort)
+        do j = 1, state%n_body
+            i = state%body_index(j)
+            slot = nint(state%x_ref(i))
+            layer = nint(state%y_ref(i))
+            call slot_state(section, slot, layer, y, z, v, a, ny, nz, in_use)
+            if (.not. in_use .and. creating) then
+                call retire_particle(state, i)
+                section%slot_used(slot, layer) = .false.
+                cycle
+            end if
+            call put(i)
+        end do
+        if (.not. creating) return
+        do layer = 1, section%n_layers
+            do slot = 1, section%n_slots
+                if (section%slot_used(slot, layer)) cycle
+                call slot_state(section, slot, layer, y, z, v, a, ny, nz, in_use)
+                if (.not. in_use) cycle
+                call append_particle(state, new)
+                if (new == 0) then
+                    status = STATUS_CAPACITY_EXCEEDED
+                    return
+                end if
+                state%kind(new) = KIND_BODY
+                state%x_ref(new) = slot
+                state%y_ref(new) = layer
+                state%m(new) = section%particle_mass
+                state%rho(new) = section%rest_density
+                section%slot_used(slot, layer) = .true.
+                call put(new)
+            end do
+        end do
+    contains
+        subroutine put(p)
+            integer, intent(in) :: p
+            state%x(p) = y
+            state%y(p) = z
+            state%u(p) = v
+            state%v(p) = 0.0_wp
+            state%ax(p) = a
+            state%ay(p) = 0.0_wp
+            state%normal_x(p) = ny
+            state%normal_y(p) = nz
+            state%normal_ref_x(p) = ny
+            state%normal_ref_y(p) = nz
+            lo = [min(lo(1), y), min(lo(2), z)]
+            hi = [max(hi(1), y), max(hi(2), z)]
+            max_speed = max(max_speed, abs(v))
+        end subroutine put
+    end subroutine place_section
+
+    !> Mark the slots the body particles of a state given to the core hold (from the
+    !> last call, or a restart); valid: every slot exists and is held once.
+    subroutine claim_slots(section, state, valid)
+        type(section_t), intent(inout) :: section
+        type(particle_state_t), intent(in) :: state
+        logical, intent(out) :: valid
+        integer :: j, i, slot, layer
+        section%slot_used = .false.
+        valid = .false.
+        do j = 1, state%n_body
+            i = state%body_index(j)
+            slot = nint(state%x_ref(i))
+            layer = nint(state%y_ref(i))
+            if (slot < 1 .or. slot > section%n_slots .or. layer < 1 .or. &
+                layer > section%n_layers) return
+            if (section%slot_used(slot, layer)) return
+            section%slot_used(slot, layer) = .true.
+        end do
+        valid = .true.
+    end subroutine claim_slots
+
+end module sph_section

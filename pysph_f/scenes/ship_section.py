@@ -1,0 +1,256 @@
+"""The 2D+t model of a fast slender ship (Colagrossi & Colicchio; SPEC section 5): a
+transverse plane fixed in space sees the hull pass, and holds at time t the hull's
+section at x = U t behind the forward perpendicular. In that plane the flow is 2D
+and unsteady, around a body whose contour deforms (pysph_f.deforming_section).
+
+Coordinates of the solver: x across the plane (the ship's y, 0 at the centre plane,
+a symmetry wall), y up (the ship's z, 0 at the calm waterline). The water fills
+[0, half_width] x [-depth, 0] at t = 0 (the plane is ahead of the stem), with a wall
+on the far side and on the bottom; both are far enough that a wave they reflect does
+not come back to the hull during the run (checked when the scene is built: the
+shallow-water speed sqrt(g depth) over twice the half-width must take longer than the
+run).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+
+from .. import run_size
+from ..deforming_section import DeformingSection
+from ..errors import CaseError
+from ..hulls import Hull, OffsetsHull, WedgeBow, WigleyHull
+from ..lattice import block, box_walls
+from ..motion import TabulatedMotion
+from ..particles import BODY, ParticleSet
+from ..probes import Probe
+from ..scheme import Scheme
+from ..solver import Domain
+from . import checks
+from .base import Scene
+from .building import still_water, walls
+
+HULLS = ("wedge", "wigley", "dtmb5415")
+
+
+@dataclass
+class ShipSection(Scene):
+    """A transverse plane of the 2D+t model.
+
+    hull          "wedge" (vertical-sided, half_angle), "wigley" or "dtmb5415" (INSEAN
+                  model 2340, LPP 5.72 m)
+    half_angle    the wedge's half-angle [degrees]
+    draft         the draft T [m] of the wedge and the Wigley hull (DTMB 5415: its own)
+    froude        Fr = U / sqrt(g LPP)
+    xi_end        the last section of the run, as x / LPP behind the stem
+    half_width    the plane's extent from the centre plane [m]
+    depth         water depth [m]
+    freeboard     height of the hull's side above the waterline [m]
+    resolution    T / dx
+    body          "deforming" (the hull section), or "rigid_plate" (the wedge only: a
+                  rigid block whose side moves at U tan(half_angle), the same section)
+    """
+
+    name: ClassVar[str] = "ship-section"
+    description: ClassVar[str] = ("2D+t transverse plane of a slender ship: the hull "
+                                  "section deforms as the ship passes")
+
+    hull: str = "wedge"
+    half_angle: float = 10.0
+    draft: float = 0.2
+    froude: float = 0.41
+    xi_end: float = 0.2
+    half_width: float = 1.0
+    depth: float = 0.6
+    freeboard: float | None = None
+    resolution: int = 20
+    body: str = "deforming"
+    gravity: float = 9.81
+    scheme: Scheme = field(default_factory=lambda: Scheme(h_ratio=2.0))
+
+    def __post_init__(self):
+        checks.scheme("scheme", self.scheme)
+        if self.hull not in HULLS:
+            raise CaseError("hull", f"{self.hull!r} is not one of {', '.join(HULLS)}")
+        if self.body not in ("deforming", "rigid_plate"):
+            raise CaseError("body", f"{self.body!r} is not 'deforming' or 'rigid_plate'")
+        if self.body == "rigid_plate" and self.hull != "wedge":
+            raise CaseError("body", "a rigid plate has the same section only for the wedge")
+        self.draft = checks.length("draft", self.draft)
+        self.half_width = checks.length("half_width", self.half_width)
+        self.depth = checks.length("depth", self.depth)
+        self.froude = checks.number("froude", self.froude, positive=True)
+        self.xi_end = checks.number("xi_end", self.xi_end, positive=True)
+        self.resolution = checks.resolution("resolution", self.resolution, 4, "T/dx")
+        self.gravity = checks.gravity("gravity", self.gravity)
+        if self.freeboard is None:
+            self.freeboard = self.hull_shape.draft
+        self.freeboard = checks.length("freeboard", self.freeboard)
+        if self.xi_end > self.hull_shape.xi_max:
+            raise CaseError("xi_end", f"{self.xi_end:g} is beyond the hull description's "
+                                      f"last section, {self.hull_shape.xi_max:g}")
+        if self.depth <= self.hull_shape.draft + 4 * self.dx:
+            raise CaseError("depth", f"{self.depth:g} m leaves less than 4 dx under the keel "
+                                     f"(draft {self.hull_shape.draft:g} m)")
+        widest = float(max(np.max(self.hull_shape.half_breadth(xi, self._hull_heights()))
+                           for xi in np.linspace(0.0, self.xi_end, 33)))
+        if self.half_width < widest + 8 * self.dx:
+            raise CaseError("half_width", f"{self.half_width:g} m leaves less than 8 dx beside "
+                                          f"the widest section ({widest:.3g} m)")
+        echo = 2 * (self.half_width - widest) / math.sqrt(self.gravity * self.depth)
+        if echo < self.default_t_end:
+            raise CaseError("half_width", f"a wave reflected by the far wall would come back "
+                                          f"to the hull after {echo:.3g} s, within the run "
+                                          f"({self.default_t_end:.3g} s): widen the plane")
+
+    # --- the hull and the ship ---------------------------------------------------------
+
+    @property
+    def hull_shape(self) -> Hull:
+        if self.hull == "wedge":
+            return WedgeBow(half_angle=self.half_angle, draft=self.draft)
+        if self.hull == "wigley":
+            return WigleyHull(draft=self.draft)
+        return OffsetsHull.dtmb5415()
+
+    def _hull_heights(self) -> np.ndarray:
+        shape = self.hull_shape
+        return np.linspace(-1.5 * shape.draft, self.freeboard, 64)
+
+    @property
+    def speed(self) -> float:
+        """U = Fr sqrt(g LPP)."""
+        return self.froude * math.sqrt(self.gravity * self.hull_shape.lpp)
+
+    @property
+    def dx(self) -> float:
+        return self.hull_shape.draft / self.resolution
+
+    @property
+    def reference_speed(self) -> float:
+        """The fastest sideways motion of the hull, U max |db/dx|; c0 = c_factor times
+        the larger of it and sqrt(g T)."""
+        shape = self.hull_shape
+        heights = self._hull_heights()
+        slope = max(float(np.max(np.abs(shape.section(xi, heights)[1])))
+                    for xi in np.linspace(0.0, self.xi_end, 33)) / shape.lpp
+        return max(self.speed * slope, math.sqrt(self.gravity * shape.draft))
+
+    @property
+    def time_scale(self) -> float:
+        """LPP / U: times are reported as t U / LPP = x / LPP, the section's position."""
+        return self.hull_shape.lpp / self.speed
+
+    @property
+    def default_t_end(self) -> float:
+        return self.xi_end * self.time_scale
+
+    @property
+    def default_probe_interval(self) -> float:
+        return 0.002 * self.time_scale
+
+    # --- particles ---------------------------------------------------------------------
+
+    def _deforming(self) -> DeformingSection:
+        return DeformingSection.from_hull(self.hull_shape, self.speed, self.default_t_end,
+                                          self.dx, self.freeboard,
+                                          layers=self.scheme.wall_layers(),
+                                          rest_density=self.scheme.rho0)
+
+    def estimated_particles(self) -> float:
+        layers = self.scheme.wall_layers()
+        return run_size.block_particles(self.half_width, self.depth, self.dx) \
+            + run_size.box_wall_particles(self.half_width, self.depth + self.freeboard,
+                                          self.dx, layers) \
+            + 2 * layers * (self.hull_shape.draft + self.freeboard) / self.dx
+
+    def particles(self) -> ParticleSet:
+        dx, rho0, layers = self.dx, self.scheme.rho0, self.scheme.wall_layers()
+        fluid = still_water(*block(0.0, -self.depth, self.half_width, self.depth, dx), 0.0,
+                            dx, rho0, self.c0, self.scheme.gamma, self.gravity)
+        x, y, nx, ny, area = box_walls(0.0, -self.depth, self.half_width, self.freeboard, dx,
+                                       layers)
+        parts = [fluid]
+        if self.body == "rigid_plate":
+            # the rigid block stands where the centre plane's wall would, above the keel
+            keep = ~((x < 0) & (y > -self.draft))
+            parts.append(self._rigid_block())
+        else:
+            # above the keel the section's own particles stand on the centre plane
+            shallowest = max(self.hull_shape.keel(xi)[0]
+                             for xi in np.linspace(0.0, self.xi_end, 65))
+            keep = ~((x < 0) & (y > shallowest))
+        x, y, nx, ny, area = x[keep], y[keep], nx[keep], ny[keep], area[keep]
+        parts.insert(1, walls(x, y, nx, ny, area, rho0))
+        return ParticleSet.concatenate(parts)
+
+    def _rigid_block(self) -> ParticleSet:
+        """A block as wide as the last section plus its layers, with its side at x = 0 at
+        t = 0 and its bottom at the keel: layers inside the side (full height) and
+        inside the bottom (beyond the side's layers)."""
+        dx, layers = self.dx, self.scheme.wall_layers()
+        width = self.hull_shape.half_breadth(self.xi_end, [0.0])[0] + (layers + 1) * dx
+        inside = (np.arange(layers) + 0.5) * dx
+        n_up = int(round((self.draft + self.freeboard) / dx))
+        up = -self.draft + (np.arange(n_up) + 0.5) * dx
+        n_across = int(round(width / dx))
+        across = -(np.arange(layers, n_across) + 0.5) * dx
+        side_x, side_y = np.meshgrid(-inside, up)
+        bottom_x, bottom_y = np.meshgrid(across, -self.draft + inside)
+        x = np.concatenate([side_x.ravel(), bottom_x.ravel()])
+        y = np.concatenate([side_y.ravel(), bottom_y.ravel()])
+        # towards the nearer face, into the fluid
+        to_side, to_bottom = -x, y + self.draft
+        normal_x = np.where(to_side <= to_bottom, 1.0, 0.0)
+        normal_y = np.where(to_bottom <= to_side, -1.0, 0.0)
+        length = np.hypot(normal_x, normal_y)
+        return walls(x, y, normal_x / length, normal_y / length, np.full(len(x), dx * dx),
+                     self.scheme.rho0, kind=BODY)
+
+    def motion(self):
+        if self.body == "rigid_plate":
+            times = np.linspace(0.0, self.default_t_end, 65)
+            sideways = self.hull_shape.half_breadth(1.0, [0.0])[0] * times / self.time_scale
+            values = np.column_stack([sideways, np.zeros_like(times), np.zeros_like(times)])
+            return TabulatedMotion(times=times, values=values)
+        return self._deforming()
+
+    def particle_capacity(self, particles: ParticleSet) -> int:
+        if self.body == "rigid_plate":
+            return len(particles.x)
+        return len(particles.x) + self._deforming().capacity
+
+    def domain(self) -> Domain:
+        pad = (self.scheme.wall_layers() + 2) * self.dx
+        top = self.freeboard + 2 * self.hull_shape.draft
+        return Domain(lo=(-pad - (self.half_width if self.body == "rigid_plate" else 0.0),
+                          -self.depth - pad),
+                      hi=(self.half_width + pad, top))
+
+    def probes(self) -> list[Probe]:
+        return [*Probe.energies()]
+
+    def summary(self) -> dict:
+        return {**super().summary(), "speed": self.speed, "lpp": self.hull_shape.lpp,
+                "hull_draft": self.hull_shape.draft}
+
+    # --- the free surface --------------------------------------------------------------
+
+    def surface_profile(self, particles: ParticleSet, bins: np.ndarray | None = None
+                        ) -> tuple[np.ndarray, np.ndarray]:
+        """zeta(y): the highest fluid particle's centre plus dx/2 in dx-wide columns
+        across the plane (NaN where a column holds no fluid)."""
+        if bins is None:
+            bins = np.arange(0.0, self.half_width + 0.5 * self.dx, self.dx)
+        fluid = particles.fluid
+        x, y = particles.x[fluid], particles.y[fluid]
+        column = np.digitize(x, bins) - 1
+        top = np.full(len(bins) - 1, -np.inf)
+        inside = (column >= 0) & (column < len(top))
+        np.maximum.at(top, column[inside], y[inside])
+        top = np.where(np.isfinite(top), top + 0.5 * self.dx, np.nan)
+        return 0.5 * (bins[1:] + bins[:-1]), top

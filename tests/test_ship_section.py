@@ -1,0 +1,146 @@
+"""The deforming body of the 2D+t model (issue 14): its table, the particles the core
+creates and retires as the section changes, and the vertical-sided wedge, whose
+section is a plate of constant draft moving sideways at U tan(half-angle), run both
+as a deforming section and as a rigid plate with prescribed motion.
+
+References: the hull's own half-breadth (analytic for the wedge), the fluid's volume
+at t = 0, and the rigid-plate run of the same flow. The wedge: half-angle 10 degrees,
+draft 0.2 m, LPP 5.72 m, Fr 0.41 (U = 3.07 m/s, the side at 0.54 m/s), sections to
+x / LPP = 0.2, in water 0.6 m deep and 1 m across.
+
+Measured (2026-12-17), deforming against rigid at 8 outputs: the free-surface
+profiles within 0.46 dx at T/dx = 10 and 0.25 dx at 20; the crest height within
++2.9 % at 10 and +1.0 % at 20 (the issue asks 2 %, met at 20: the slow test); the
+fluid volume within 0.2 % of its start.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from pysph_f import CaseError, set_threads
+from pysph_f.deforming_section import DeformingSection
+from pysph_f.hulls import WedgeBow, WigleyHull
+from pysph_f.particles import BODY
+from pysph_f.scenes.ship_section import ShipSection
+
+
+@pytest.fixture(autouse=True)
+def one_thread():
+    set_threads(1)
+
+
+def test_table_holds_the_hull_and_its_time_derivatives():
+    """b, b_t, b_tt of the Wigley hull's sections at U = 2 m/s, against the hull's own
+    (analytic) values and differences of b in time."""
+    hull = WigleyHull()
+    table = DeformingSection.from_hull(hull, 2.0, 0.5, 0.01, 0.05)
+    rate = 2.0 / hull.lpp
+    k = len(table.times) // 2
+    b, b_xi, b_xixi = hull.section(rate * table.times[k], table.levels)
+    np.testing.assert_allclose(table.b[k], b)
+    np.testing.assert_allclose(table.b_t[k], rate * b_xi)
+    np.testing.assert_allclose(table.b_tt[k], rate**2 * b_xixi)
+    dt = table.times[k + 1] - table.times[k - 1]
+    np.testing.assert_allclose((table.b[k + 1] - table.b[k - 1]) / dt, table.b_t[k],
+                               atol=1e-3 * np.abs(table.b_t[k]).max())
+    assert table.levels[0] < -hull.draft and table.levels[-1] >= 0.05 - 1e-12
+
+
+def test_bad_tables_are_refused():
+    good = DeformingSection.from_hull(WedgeBow(), 3.0, 0.1, 0.01, 0.1)
+    fields = dict(times=good.times, levels=good.levels, keel=good.keel, b=good.b, b_t=good.b_t,
+                  b_tt=good.b_tt, spacing=good.spacing, layers=good.layers,
+                  particle_mass=good.particle_mass, rest_density=good.rest_density)
+    for change, key in (({"times": good.times[::-1]}, "section.times"),
+                        ({"b": -good.b}, "section.b"),
+                        ({"b_t": good.b_t[:, :-1]}, "section.b_t"),
+                        ({"layers": 0}, "section.layers"),
+                        ({"keel": good.keel[:-1]}, "section.keel")):
+        with pytest.raises(CaseError, match=key):
+            DeformingSection(**{**fields, **change})
+
+
+def wedge(body: str, resolution: int = 10, xi_end: float = 0.2) -> ShipSection:
+    return ShipSection(hull="wedge", half_angle=10.0, draft=0.2, froude=0.41,
+                       xi_end=xi_end, half_width=1.0, depth=0.6, resolution=resolution,
+                       body=body)
+
+
+def run_with_outputs(scene: ShipSection, outputs: int = 8):
+    solver = scene.solver()
+    states = []
+    for k in range(1, outputs + 1):
+        solver.advance_to(k / outputs * scene.default_t_end)
+        states.append((solver.t, solver.particles.by_id()))   # a copy
+    return solver, states
+
+
+def test_the_section_grows_by_creating_particles():
+    """The wedge's section widens from nothing at the stem: body particles appear
+    (none at t = 0), each with a new id; the outermost layer stands half a spacing
+    inside the analytic side b(t) = U t tan(half-angle); the fluid's volume stays
+    within 1 % of its initial value (the issue's criterion)."""
+    scene = wedge("deforming")
+    solver, states = run_with_outputs(scene)
+    initial = scene.particles()
+    volume0 = np.sum(initial.m[initial.fluid] / initial.rho[initial.fluid])
+    counts = [int(np.count_nonzero(p.kind == BODY)) for _, p in states]
+    print(f"body particles at the outputs: {counts}")
+    assert np.count_nonzero(initial.kind == BODY) == 0
+    assert counts[-1] > counts[0] > 0 and all(np.diff(counts) >= 0)
+    t, particles = states[-1]
+    assert len(np.unique(particles.id)) == len(particles.id)
+    body = particles.kind == BODY
+    side = body & (particles.y > -0.5 * scene.draft) & (particles.y < 0.0)
+    b = scene.speed * t * math.tan(math.radians(scene.half_angle))
+    outer = particles.x[side].max()
+    assert outer == pytest.approx(b - 0.5 * scene.dx, abs=1e-9)
+    for _, p in states:
+        volume = np.sum(p.m[p.fluid] / p.rho[p.fluid])
+        assert abs(volume / volume0 - 1) < 0.01
+
+
+def profiles(scene: ShipSection, outputs: int = 8):
+    """zeta(y) beside the hull at each output, and the plate's position."""
+    _, states = run_with_outputs(scene, outputs)
+    result = []
+    for t, particles in states:
+        y, zeta = scene.surface_profile(particles)
+        side = scene.speed * t * math.tan(math.radians(scene.half_angle))
+        result.append((t, y, zeta, side))
+    return result
+
+
+def compare_with_rigid_plate(resolution: int):
+    """Largest profile difference (in dx) and crest-height difference (relative) at
+    each output, over the columns more than 2 dx beside the plate."""
+    deforming = profiles(wedge("deforming", resolution))
+    rigid = profiles(wedge("rigid_plate", resolution))
+    dx = wedge("deforming", resolution).dx
+    rows = []
+    for (t, y, z_deforming, side), (_, _, z_rigid, _) in zip(deforming, rigid):
+        wet = (y > side + 2 * dx) & np.isfinite(z_deforming) & np.isfinite(z_rigid)
+        rows.append((t, float(np.max(np.abs(z_deforming[wet] - z_rigid[wet]))) / dx,
+                     float(np.max(z_deforming[wet]) / np.max(z_rigid[wet]) - 1.0)))
+        print(f"t = {t:.4f} s: profiles within {rows[-1][1]:.2f} dx, crest "
+              f"{100 * rows[-1][2]:+.2f} %")
+    return rows
+
+
+def test_wedge_as_deforming_section_and_as_rigid_plate():
+    """Reference: the rigid-plate run. At T/dx = 10 the profiles agree within one
+    particle spacing at every output (the issue's criterion); the crest's 2 % is held
+    at T/dx = 20 (the slow test below)."""
+    rows = compare_with_rigid_plate(10)
+    assert all(difference < 1.0 for _, difference, _ in rows)
+
+
+@pytest.mark.slow
+def test_wedge_crest_as_deforming_section_and_as_rigid_plate():
+    """Reference: the rigid-plate run, T/dx = 20 (about 2 minutes): profiles within one
+    spacing and the crest height within 2 % at every output (the issue's criteria)."""
+    rows = compare_with_rigid_plate(20)
+    assert all(difference < 1.0 for _, difference, _ in rows)
+    assert all(abs(crest) < 0.02 for _, _, crest in rows)
