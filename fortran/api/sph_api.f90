@@ -6,7 +6,7 @@
 
 subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
                    n_int_options, n_real_options, int_options, real_options, &
-                   n_motion_params, motion_params, n_table, table_t, table_q, &
+                   n_motion_params, motion_params, n_table, table_t, n_table_q, table_q, &
                    n_probes, n_probe_slots, n_geometry, probe_kind, probe_geometry, &
                    n_int_clock, n_real_clock, int_clock, real_clock, t_target, &
                    max_samples, sample_times, sample_values, n_int_report, n_real_report, &
@@ -17,7 +17,7 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     ! range returns STATUS_INVALID_INPUT with nothing changed.
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_codes
-    use sph_facade, only: layout_is_valid, options_are_valid, kinds_are_valid, &
+    use sph_facade, only: layout_is_valid, options_are_valid, active_rows_are_valid, &
                           scheme_from_options, state_from_arrays, state_to_arrays
     use sph_scheme, only: scheme_t
     use sph_particles, only: particle_state_t
@@ -33,9 +33,10 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     integer(c_int), intent(in) :: n_int_options, n_real_options, n_motion_params
     integer(c_int), intent(in) :: int_options(n_int_options)
     real(c_double), intent(in) :: real_options(n_real_options)
-    integer(c_int), intent(in) :: n_table
+    integer(c_int), intent(in) :: n_table, n_table_q
     real(c_double), intent(in) :: motion_params(n_motion_params)
-    real(c_double), intent(in) :: table_t(n_table), table_q(3 * n_table)
+    ! a rigid table: X, Y, theta at each time; a deforming section: its table
+    real(c_double), intent(in) :: table_t(n_table), table_q(n_table_q)
     ! n_probes of the n_probe_slots (>= 1, so that no array is empty) are in use
     integer(c_int), intent(in) :: n_probes, n_probe_slots, n_geometry, max_samples
     integer(c_int), intent(in) :: probe_kind(n_probe_slots)
@@ -56,6 +57,7 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     !f2py integer, intent(hide), depend(real_options) :: n_real_options = len(real_options)
     !f2py integer, intent(hide), depend(motion_params) :: n_motion_params = len(motion_params)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
+    !f2py integer, intent(hide), depend(table_q) :: n_table_q = len(table_q)
     !f2py integer, intent(hide), depend(probe_kind) :: n_probe_slots = len(probe_kind)
     !f2py integer, intent(hide), depend(probe_geometry) :: n_geometry = shape(probe_geometry, 1)
     !f2py integer, intent(hide), depend(int_clock) :: n_int_clock = len(int_clock)
@@ -84,10 +86,11 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     if (n_int_clock /= INT_CLOCK_COUNT .or. n_real_clock /= REAL_CLOCK_COUNT) return
     if (n_geometry /= PROBE_GEOMETRY_COUNT .or. n_motion_params /= MOTION_PARAM_COUNT) return
     if (.not. options_are_valid(int_options, real_options)) return
-    if (.not. kinds_are_valid(state_int)) return
+    if (.not. active_rows_are_valid(state_int, int_clock(INT_CLOCK_N_ACTIVE), &
+                                    int_clock(INT_CLOCK_NEXT_ID))) return
     if (.not. probes_are_valid()) return
     call set_motion(motion, int_options(INT_OPTION_MOTION_LAW), motion_params, &
-                    int_options(INT_OPTION_RAMP_SHAPE), table_t, reshape(table_q, [3, n_table]))
+                    int_options(INT_OPTION_RAMP_SHAPE), table_t, table_q)
     if (.not. motion_is_valid(motion)) return
 
     call scheme_from_options(scheme, int_options, real_options)
@@ -99,7 +102,8 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     probes%interval = real_options(REAL_OPTION_PROBE_INTERVAL)
     probes%capacity = max_samples
     allocate (probes%times(max_samples), probes%values(n_probes, max_samples))
-    call state_from_arrays(state, state_real, state_int)
+    call state_from_arrays(state, state_real, state_int, int_clock(INT_CLOCK_N_ACTIVE), &
+                           int_clock(INT_CLOCK_NEXT_ID))
     call allocate_cell_list(cells, n, kernel_support_factor(scheme%kernel) * scheme%h, &
                             [real_options(REAL_OPTION_BOX_LO_X), real_options(REAL_OPTION_BOX_LO_Y)], &
                             [real_options(REAL_OPTION_BOX_HI_X), real_options(REAL_OPTION_BOX_HI_Y)], &
@@ -120,6 +124,8 @@ subroutine advance(n, n_real_fields, n_int_fields, state_real, state_int, &
     real_clock(REAL_CLOCK_BUDGET:REAL_CLOCK_BUDGET + 3) = clock%budget
     int_clock(INT_CLOCK_STEP) = clock%step
     int_clock(INT_CLOCK_STEPS_SINCE_REINIT) = clock%steps_since_reinit
+    int_clock(INT_CLOCK_N_ACTIVE) = state%n
+    int_clock(INT_CLOCK_NEXT_ID) = state%next_id
     sample_times(1:probes%n_samples) = probes%times(1:probes%n_samples)
     sample_values(1:n_probes * probes%n_samples) = &
         reshape(probes%values(:, 1:probes%n_samples), [n_probes * probes%n_samples])
@@ -157,20 +163,21 @@ end subroutine advance
 ! The prescribed motion at the given times: (X, Y, theta) and their first two time
 ! derivatives, as the step loop evaluates them (tests of the Python mirror).
 subroutine motion_samples(n, motion_law, n_motion_params, motion_params, ramp_shape, n_table, &
-                          table_t, table_q, times, q, dq, ddq, status)
+                          table_t, n_table_q, table_q, times, q, dq, ddq, status)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_codes, only: MOTION_PARAM_COUNT, STATUS_INVALID_INPUT, STATUS_OK
     use sph_motion, only: motion_t, motion_is_valid, set_motion, prepare_motion, &
                           evaluate_motion
     implicit none
-    integer(c_int), intent(in) :: n, motion_law, ramp_shape, n_table, n_motion_params
+    integer(c_int), intent(in) :: n, motion_law, ramp_shape, n_table, n_table_q, n_motion_params
     real(c_double), intent(in) :: motion_params(n_motion_params)
-    real(c_double), intent(in) :: table_t(n_table), table_q(3 * n_table)
+    real(c_double), intent(in) :: table_t(n_table), table_q(n_table_q)
     real(c_double), intent(in) :: times(n)
     real(c_double), intent(out) :: q(3 * n), dq(3 * n), ddq(3 * n)
     integer(c_int), intent(out) :: status
     !f2py integer, intent(hide), depend(times) :: n = len(times)
     !f2py integer, intent(hide), depend(table_t) :: n_table = len(table_t)
+    !f2py integer, intent(hide), depend(table_q) :: n_table_q = len(table_q)
     !f2py integer, intent(hide), depend(motion_params) :: n_motion_params = len(motion_params)
     type(motion_t) :: motion
     integer :: k
@@ -180,8 +187,7 @@ subroutine motion_samples(n, motion_law, n_motion_params, motion_params, ramp_sh
     ddq = 0
     status = STATUS_INVALID_INPUT
     if (n_motion_params /= MOTION_PARAM_COUNT) return
-    call set_motion(motion, motion_law, motion_params, ramp_shape, table_t, &
-                    reshape(table_q, [3, n_table]))
+    call set_motion(motion, motion_law, motion_params, ramp_shape, table_t, table_q)
     if (.not. motion_is_valid(motion)) return
     call prepare_motion(motion)
     do k = 1, n
@@ -316,7 +322,7 @@ subroutine time_passes(n, n_real_fields, n_int_fields, state_real, state_int, &
                        subdivision, n_repeat, seconds, status)
     use, intrinsic :: iso_c_binding, only: c_double, c_int
     use sph_codes
-    use sph_facade, only: layout_is_valid, options_are_valid, kinds_are_valid, &
+    use sph_facade, only: layout_is_valid, options_are_valid, active_rows_are_valid, &
                           scheme_from_options, state_from_arrays
     use sph_scheme, only: scheme_t
     use sph_particles, only: particle_state_t
@@ -349,9 +355,11 @@ subroutine time_passes(n, n_real_fields, n_int_fields, state_real, state_int, &
     seconds = 0
     if (.not. layout_is_valid(state_real, state_int, int_options, real_options)) return
     if (.not. options_are_valid(int_options, real_options)) return
-    if (.not. kinds_are_valid(state_int) .or. n_repeat < 1) return
+    if (n_repeat < 1) return
+    ! every row in use
+    if (.not. active_rows_are_valid(state_int, n, maxval(state_int(:, INT_FIELD_ID)) + 1)) return
     call scheme_from_options(scheme, int_options, real_options)
-    call state_from_arrays(state, state_real, state_int)
+    call state_from_arrays(state, state_real, state_int, n, maxval(state_int(:, INT_FIELD_ID)) + 1)
     call allocate_cell_list(cells, n, kernel_support_factor(scheme%kernel) * scheme%h, &
                             [real_options(REAL_OPTION_BOX_LO_X), real_options(REAL_OPTION_BOX_LO_Y)], &
                             [real_options(REAL_OPTION_BOX_HI_X), real_options(REAL_OPTION_BOX_HI_Y)], &
