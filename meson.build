@@ -20,6 +20,9 @@ core_templates = files(
   'fortran/core/sph_rates_loop.inc',
   'fortran/core/sph_rates_loop_set.inc',
   'fortran/core/sph_rates_undefine.inc',
+  'fortran/core/sph_rates_set_names.inc',
+  'fortran/core/sph_rates_set_unnames.inc',
+  'fortran/core/sph_rates_dispatch_set.inc',
 )
 templated_sources = []
 foreach name : ['sph_kernels.F90', 'sph_rates.F90']

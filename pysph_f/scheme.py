@@ -24,6 +24,7 @@ DIFFUSION_FORMS = {"off": _codes.DIFFUSION_OFF, "molteni": _codes.DIFFUSION_MOLT
 REINIT_FORMS = {"off": _codes.REINIT_OFF, "shepard": _codes.REINIT_SHEPARD,
                 "mls": _codes.REINIT_MLS}
 SHIFTING_FORMS = {"off": _codes.SHIFTING_OFF, "delta_plus": _codes.SHIFTING_DELTA_PLUS}
+WALL_CONDITIONS = {"free_slip": _codes.WALLS_FREE_SLIP, "no_slip": _codes.WALLS_NO_SLIP}
 
 
 @dataclass(frozen=True)
@@ -47,6 +48,12 @@ class Scheme:
                   2017; scaled by the fastest particle's speed, along the free surface
                   and the walls near them); keeps the lattice ordered where the pressure
                   is negative (the rotating square of the stress suite)
+    viscosity     kinematic viscosity nu [m^2/s] of the laminar viscous term (Morris et
+                  al. 1997), 0 = off (the inviscid Euler equations); when on, the time
+                  step also keeps dt <= 0.125 h^2 / nu
+    walls         what the walls' dummy particles show the viscous terms (artificial
+                  and laminar): free_slip (the mirror of the fluid's velocity) or
+                  no_slip (2 u_wall - u_fluid, Adami et al. 2012)
     """
 
     kernel: str = "wendland_c2"
@@ -62,6 +69,8 @@ class Scheme:
     cfl: float = 0.25
     force_cfl: float = 0.25
     shifting: str = "off"
+    viscosity: float = 0.0
+    walls: str = "free_slip"
 
     def __post_init__(self):
         self.validate()
@@ -93,6 +102,7 @@ class Scheme:
         choice("diffusion", DIFFUSION_FORMS)
         choice("reinit", REINIT_FORMS)
         choice("shifting", SHIFTING_FORMS)
+        choice("walls", WALL_CONDITIONS)
         number("h_ratio", 1.2, 3.0)
         number("c_factor", 3.0, 200.0)
         number("rho0", 1e-3, 1e5)
@@ -102,6 +112,7 @@ class Scheme:
         number("reinit_every", 1, 100000, integer=True)
         number("cfl", 0.0, 0.5, lo_open=True)
         number("force_cfl", 0.0, 0.5, lo_open=True)
+        number("viscosity", 0.0, 1e3)
 
     @property
     def support_factor(self) -> float:

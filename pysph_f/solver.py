@@ -20,7 +20,8 @@ from .errors import STATUS_ERRORS, STATUS_STOP_REQUESTED, CaseError, StopRequest
 from .motion import Motion
 from .particles import BODY, INT_FIELDS, REAL_FIELDS, WALL, ParticleSet
 from .probes import LOAD_PROBE_KINDS, Probe, ProbeSeries
-from .scheme import DIFFUSION_FORMS, KERNELS, REINIT_FORMS, SHIFTING_FORMS, Scheme
+from .scheme import (DIFFUSION_FORMS, KERNELS, REINIT_FORMS, SHIFTING_FORMS, WALL_CONDITIONS,
+                     Scheme)
 from .thread_policy import ThreadPolicy, available_cpus
 
 
@@ -270,7 +271,8 @@ class Solver:
                     "PERIODIC_X": int(self.domain.periodic[0]),
                     "PERIODIC_Y": int(self.domain.periodic[1]),
                     "MOTION_LAW": self.motion_codes[0], "RAMP_SHAPE": self.motion_codes[1],
-                    "SHIFTING": SHIFTING_FORMS[scheme.shifting]}
+                    "SHIFTING": SHIFTING_FORMS[scheme.shifting],
+                    "WALLS": WALL_CONDITIONS[scheme.walls]}
         reals = {"H": self.h, "C0": self.c0, "RHO0": scheme.rho0, "GAMMA": scheme.gamma,
                  "GRAVITY_X": self.gravity[0], "GRAVITY_Y": self.gravity[1],
                  "ALPHA": scheme.alpha, "DELTA": scheme.delta, "CFL": scheme.cfl,
@@ -278,7 +280,7 @@ class Solver:
                  "BOX_LO_Y": self.domain.lo[1], "BOX_HI_X": self.domain.hi[0],
                  "BOX_HI_Y": self.domain.hi[1],
                  "PROBE_INTERVAL": self.probe_interval if n_probes else 1.0,
-                 "DX": self.dx}
+                 "DX": self.dx, "VISCOSITY": scheme.viscosity}
         int_options = np.zeros(_codes.INT_OPTION_COUNT, dtype=np.int32)
         for name, value in integers.items():
             int_options[getattr(_codes, f"INT_OPTION_{name}") - 1] = value

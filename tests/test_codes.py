@@ -11,7 +11,8 @@ from pysph_f import motion, probes
 from pysph_f.errors import STATUS_ERRORS, STATUS_STOP_REQUESTED
 from pysph_f.particles import INT_FIELDS, KIND_NAMES, REAL_FIELDS
 from pysph_f.scenes import HydrostaticTank
-from pysph_f.scheme import DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS, SHIFTING_FORMS
+from pysph_f.scheme import (DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS, SHIFTING_FORMS,
+                            WALL_CONDITIONS)
 
 
 def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
@@ -24,6 +25,7 @@ def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
     ("DIFFUSION_", (), set(DIFFUSION_FORMS.values())),
     ("REINIT_", (), set(REINIT_FORMS.values())),
     ("SHIFTING_", (), set(SHIFTING_FORMS.values())),
+    ("WALLS_", (), set(WALL_CONDITIONS.values())),
     ("KIND_", (), set(KIND_NAMES)),
     ("MOTION_", ("MOTION_PARAM_",), {motion.LAW_NONE, motion.LAW_HARMONIC, motion.LAW_TABLE}),
     ("RAMP_", (), set(motion.RAMP_SHAPES.values())),
@@ -152,6 +154,7 @@ BAD = (
     + [(f"diffusion {v}", _set_int_option("DIFFUSION", v)) for v in _beyond("DIFFUSION_")]
     + [(f"reinit {v}", _set_int_option("REINIT", v)) for v in _beyond("REINIT_")]
     + [(f"shifting {v}", _set_int_option("SHIFTING", v)) for v in _beyond("SHIFTING_")]
+    + [(f"walls {v}", _set_int_option("WALLS", v)) for v in _beyond("WALLS_")]
     + [("reinit_every 0", _set_int_option("REINIT_EVERY", 0)),
        ("periodic_x 2", _set_int_option("PERIODIC_X", 2)),
        ("periodic_y -1", _set_int_option("PERIODIC_Y", -1))]
@@ -164,7 +167,9 @@ BAD = (
     + [(f"{name} {value}", _set_real_option(name, value))
        for name, value in (("H", 0.0), ("C0", -1.0), ("RHO0", 0.0), ("GAMMA", 1.0),
                            ("ALPHA", -0.1), ("DELTA", float("nan")), ("CFL", 0.0),
-                           ("FORCE_CFL", float("nan")), ("PROBE_INTERVAL", 0.0))]
+                           ("FORCE_CFL", float("nan")), ("PROBE_INTERVAL", 0.0),
+                           ("VISCOSITY", -1e-6), ("VISCOSITY", float("nan")),
+                           ("VISCOSITY", float("inf")))]
     + [(f"{name} one short", _shorten(name))
        for name in ("int_options", "real_options", "motion_params", "int_clock", "real_clock")]
     + [(f"{name} one column short", _drop_column(name))

@@ -15,6 +15,7 @@ from pysph_f.lattice import block
     ("alpha", -0.1), ("diffusion", "fick"), ("delta", 2.0), ("reinit", "always"),
     ("reinit_every", 0), ("reinit_every", 2.5), ("cfl", 0.0), ("cfl", 0.9),
     ("force_cfl", -1.0), ("gamma", 0.0), ("rho0", -1000.0), ("h_ratio", "wide"),
+    ("viscosity", -1e-6), ("walls", "sticky"),
 ])
 def test_invalid_scheme_option_names_the_option(option, value):
     with pytest.raises(ValueError, match=option):
@@ -22,8 +23,8 @@ def test_invalid_scheme_option_names_the_option(option, value):
 
 
 def test_unknown_scheme_option_is_rejected():
-    with pytest.raises(CaseError, match="viscosity"):
-        Scheme.from_dict({"viscosity": 1e-6})
+    with pytest.raises(CaseError, match="surface_tension"):
+        Scheme.from_dict({"surface_tension": 0.07})
 
 
 def small_block(u=0.0, v=0.0, n=10, dx=0.01):

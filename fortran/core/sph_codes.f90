@@ -27,6 +27,10 @@ module sph_codes
     integer(ip), parameter :: SHIFTING_OFF = 0
     integer(ip), parameter :: SHIFTING_DELTA_PLUS = 1    ! Sun et al. 2017
 
+    ! the velocity the wall's dummy particles show the viscous terms (Adami et al. 2012)
+    integer(ip), parameter :: WALLS_FREE_SLIP = 0       ! mirror of the fluid's, normal part reversed
+    integer(ip), parameter :: WALLS_NO_SLIP = 1         ! 2 u_wall - u_extrapolated
+
     ! particle kinds
     integer(ip), parameter :: KIND_FLUID = 0
     integer(ip), parameter :: KIND_WALL = 1      ! fixed dummy particles: never moved
@@ -53,7 +57,7 @@ module sph_codes
     integer(ip), parameter :: PROBE_BODY_POWER = 14       ! power the body puts into the fluid
     ! time integrals kept by the step loop
     integer(ip), parameter :: PROBE_WORK = 15             ! of the body power
-    integer(ip), parameter :: PROBE_VISCOUS_DISSIPATION = 16    ! by the artificial viscosity
+    integer(ip), parameter :: PROBE_VISCOUS_DISSIPATION = 16    ! artificial + laminar viscosity
     ! elastic energy removed by the density diffusion
     integer(ip), parameter :: PROBE_DIFFUSIVE_DISSIPATION = 17
     integer(ip), parameter :: PROBE_BODY_X = 18           ! the body's displacement X, Y, theta
@@ -114,7 +118,8 @@ module sph_codes
     integer(ip), parameter :: INT_OPTION_MOTION_LAW = 7
     integer(ip), parameter :: INT_OPTION_RAMP_SHAPE = 8
     integer(ip), parameter :: INT_OPTION_SHIFTING = 9
-    integer(ip), parameter :: INT_OPTION_COUNT = 9
+    integer(ip), parameter :: INT_OPTION_WALLS = 10
+    integer(ip), parameter :: INT_OPTION_COUNT = 10
     ! real options
     integer(ip), parameter :: REAL_OPTION_H = 1
     integer(ip), parameter :: REAL_OPTION_C0 = 2
@@ -133,7 +138,9 @@ module sph_codes
     integer(ip), parameter :: REAL_OPTION_PROBE_INTERVAL = 15
     ! the particle spacing, which the particle shifting takes
     integer(ip), parameter :: REAL_OPTION_DX = 16
-    integer(ip), parameter :: REAL_OPTION_COUNT = 16
+    ! kinematic viscosity nu [m^2/s] of the laminar viscous term, 0 = off
+    integer(ip), parameter :: REAL_OPTION_VISCOSITY = 17
+    integer(ip), parameter :: REAL_OPTION_COUNT = 17
     ! probes: the columns of probe_geometry(slots, PROBE_GEOMETRY_COUNT)
     integer(ip), parameter :: PROBE_GEOMETRY_X = 1
     integer(ip), parameter :: PROBE_GEOMETRY_Y = 2

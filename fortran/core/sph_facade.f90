@@ -40,6 +40,10 @@ contains
             int_options(INT_OPTION_SHIFTING) > SHIFTING_DELTA_PLUS) return
         if (int_options(INT_OPTION_SHIFTING) /= SHIFTING_OFF .and. &
             .not. real_options(REAL_OPTION_DX) > 0) return
+        if (int_options(INT_OPTION_WALLS) < WALLS_FREE_SLIP .or. &
+            int_options(INT_OPTION_WALLS) > WALLS_NO_SLIP) return
+        if (.not. (real_options(REAL_OPTION_VISCOSITY) >= 0 .and. &
+                   real_options(REAL_OPTION_VISCOSITY) <= huge(1.0_wp))) return
         if (any(int_options(INT_OPTION_PERIODIC_X:INT_OPTION_PERIODIC_Y) < 0) .or. &
             any(int_options(INT_OPTION_PERIODIC_X:INT_OPTION_PERIODIC_Y) > 1)) return
         if (.not. (real_options(REAL_OPTION_H) > 0 .and. real_options(REAL_OPTION_C0) > 0)) return
@@ -77,6 +81,8 @@ contains
         scheme%force_cfl = real_options(REAL_OPTION_FORCE_CFL)
         scheme%shifting = int_options(INT_OPTION_SHIFTING)
         scheme%dx = real_options(REAL_OPTION_DX)
+        scheme%walls = int_options(INT_OPTION_WALLS)
+        scheme%viscosity = real_options(REAL_OPTION_VISCOSITY)
     end subroutine scheme_from_options
 
     !> Normals are given in the body frame; move_bodies rotates them with a body.

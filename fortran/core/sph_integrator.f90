@@ -32,8 +32,8 @@ module sph_integrator
         integer :: steps_since_reinit = 0
         real(wp) :: next_probe_time = 0.0_wp
         ! energy budget since t = 0 [J per unit width]: work of the moving body on the
-        ! fluid, energy taken out by the artificial viscosity and by the density
-        ! diffusion, and the wall condition's work (sph_rates_loop.inc)
+        ! fluid, energy taken out by the artificial and laminar viscosity and by the
+        ! density diffusion, and the wall condition's work (sph_rates_loop.inc)
         real(wp) :: budget(4) = 0.0_wp
     end type run_clock_t
 
@@ -184,6 +184,9 @@ contains
             dt = scheme%cfl * scheme%h / (scheme%c0 + max_speed)
             if (max_acceleration > 0.0_wp) &
                 dt = min(dt, scheme%force_cfl * sqrt(scheme%h / max_acceleration))
+            ! the explicit viscous limit (Morris et al. 1997)
+            if (scheme%viscosity > 0.0_wp) &
+                dt = min(dt, 0.125_wp * scheme%h * scheme%h / scheme%viscosity)
             if (.not. (dt >= dt_floor)) then          ! also catches NaN
                 report%status = STATUS_DT_COLLAPSE
                 report%failed_id = -1

@@ -1,8 +1,9 @@
 !> One evaluation of the SPH rates f(q) (SPEC section 2): fluid pressure from the
 !> equation of state, boundary extrapolation, the renormalised density gradient when
 !> the Antuono diffusion needs it, then one fused pair loop. The pair loop exists in
-!> one compiled variant per kernel and per set of switched-on terms, and again with
-!> the energy accounting of the stabilising terms (for the energy budget only).
+!> one compiled variant per kernel and per set of switched-on terms (artificial
+!> viscosity, laminar viscosity, density diffusion), and again with the energy
+!> accounting of the stabilising and viscous terms (for the energy budget only).
 module sph_rates
     use sph_kinds, only: wp
     use sph_kernels, only: KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE, KERNEL_QUINTIC_SPLINE
@@ -10,6 +11,7 @@ module sph_rates
     use sph_particles, only: particle_state_t
     use sph_cell_list, only: cell_list_t, neighbour_segments, MAX_SEGMENTS
     use sph_eos, only: tait_pressure, tait_density
+    use sph_codes, only: WALLS_NO_SLIP
     implicit none
     private
 
@@ -96,6 +98,18 @@ contains
 #define RATES_AV_MOLTENI_ENERGY rates_wendland_c2_av_molteni_energy
 #define RATES_ANTUONO_ENERGY rates_wendland_c2_antuono_energy
 #define RATES_AV_ANTUONO_ENERGY rates_wendland_c2_av_antuono_energy
+#define RATES_PLAIN_VISC rates_wendland_c2_plain_visc
+#define RATES_AV_VISC rates_wendland_c2_av_visc
+#define RATES_MOLTENI_VISC rates_wendland_c2_molteni_visc
+#define RATES_AV_MOLTENI_VISC rates_wendland_c2_av_molteni_visc
+#define RATES_ANTUONO_VISC rates_wendland_c2_antuono_visc
+#define RATES_AV_ANTUONO_VISC rates_wendland_c2_av_antuono_visc
+#define RATES_PLAIN_VISC_ENERGY rates_wendland_c2_plain_visc_energy
+#define RATES_AV_VISC_ENERGY rates_wendland_c2_av_visc_energy
+#define RATES_MOLTENI_VISC_ENERGY rates_wendland_c2_molteni_visc_energy
+#define RATES_AV_MOLTENI_VISC_ENERGY rates_wendland_c2_av_molteni_visc_energy
+#define RATES_ANTUONO_VISC_ENERGY rates_wendland_c2_antuono_visc_energy
+#define RATES_AV_ANTUONO_VISC_ENERGY rates_wendland_c2_av_antuono_visc_energy
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 
@@ -118,6 +132,18 @@ contains
 #define RATES_AV_MOLTENI_ENERGY rates_cubic_spline_av_molteni_energy
 #define RATES_ANTUONO_ENERGY rates_cubic_spline_antuono_energy
 #define RATES_AV_ANTUONO_ENERGY rates_cubic_spline_av_antuono_energy
+#define RATES_PLAIN_VISC rates_cubic_spline_plain_visc
+#define RATES_AV_VISC rates_cubic_spline_av_visc
+#define RATES_MOLTENI_VISC rates_cubic_spline_molteni_visc
+#define RATES_AV_MOLTENI_VISC rates_cubic_spline_av_molteni_visc
+#define RATES_ANTUONO_VISC rates_cubic_spline_antuono_visc
+#define RATES_AV_ANTUONO_VISC rates_cubic_spline_av_antuono_visc
+#define RATES_PLAIN_VISC_ENERGY rates_cubic_spline_plain_visc_energy
+#define RATES_AV_VISC_ENERGY rates_cubic_spline_av_visc_energy
+#define RATES_MOLTENI_VISC_ENERGY rates_cubic_spline_molteni_visc_energy
+#define RATES_AV_MOLTENI_VISC_ENERGY rates_cubic_spline_av_molteni_visc_energy
+#define RATES_ANTUONO_VISC_ENERGY rates_cubic_spline_antuono_visc_energy
+#define RATES_AV_ANTUONO_VISC_ENERGY rates_cubic_spline_av_antuono_visc_energy
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 
@@ -140,6 +166,18 @@ contains
 #define RATES_AV_MOLTENI_ENERGY rates_quintic_spline_av_molteni_energy
 #define RATES_ANTUONO_ENERGY rates_quintic_spline_antuono_energy
 #define RATES_AV_ANTUONO_ENERGY rates_quintic_spline_av_antuono_energy
+#define RATES_PLAIN_VISC rates_quintic_spline_plain_visc
+#define RATES_AV_VISC rates_quintic_spline_av_visc
+#define RATES_MOLTENI_VISC rates_quintic_spline_molteni_visc
+#define RATES_AV_MOLTENI_VISC rates_quintic_spline_av_molteni_visc
+#define RATES_ANTUONO_VISC rates_quintic_spline_antuono_visc
+#define RATES_AV_ANTUONO_VISC rates_quintic_spline_av_antuono_visc
+#define RATES_PLAIN_VISC_ENERGY rates_quintic_spline_plain_visc_energy
+#define RATES_AV_VISC_ENERGY rates_quintic_spline_av_visc_energy
+#define RATES_MOLTENI_VISC_ENERGY rates_quintic_spline_molteni_visc_energy
+#define RATES_AV_MOLTENI_VISC_ENERGY rates_quintic_spline_av_molteni_visc_energy
+#define RATES_ANTUONO_VISC_ENERGY rates_quintic_spline_antuono_visc_energy
+#define RATES_AV_ANTUONO_VISC_ENERGY rates_quintic_spline_av_antuono_visc_energy
 #include "sph_rates_kernel_passes.inc"
 #include "sph_rates_undefine.inc"
 

@@ -1,14 +1,16 @@
 ! The passes of one rate evaluation that evaluate the kernel per pair, for one kernel.
 ! Set before including: KERNEL_SHAPE, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR and the
-! names BOUNDARY_NAME, GRADIENT_NAME, DISPATCH_NAME and the twelve RATES_* names (six sets of
-! terms, each without and with the energy accounting).
+! names BOUNDARY_NAME, GRADIENT_NAME, DISPATCH_NAME and the twenty-four RATES_* names (six sets
+! of terms, each without and with the laminar viscosity (_VISC) and the energy accounting).
 
     !> Adami, Hu & Adams (2012): boundary pressure extrapolated from the fluid,
     !> p_w = [sum p_f W + (g - a_w) . sum rho_f (x_w - x_f) W] / sum W, and the
-    !> boundary density from the inverse equation of state. For the artificial
-    !> viscosity the boundary moves with the free-slip mirror of the Shepard fluid
-    !> velocity u_f: tangential part kept, normal part (relative to the wall's own
-    !> velocity) reflected, so walls resist penetration without shear.
+    !> boundary density from the inverse equation of state. The viscous terms see the
+    !> boundary move with u_viscous, from the Shepard fluid velocity u_f: for free-slip
+    !> walls its mirror, tangential part kept, normal part (relative to the wall's own
+    !> velocity u_w) reflected, so walls resist penetration without shear; for no-slip
+    !> walls 2 u_w - u_f (Adami et al. 2012), so the fluid's velocity, continued
+    !> into the wall, vanishes at its surface.
     subroutine BOUNDARY_NAME(state, cells, scheme)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
@@ -67,9 +69,17 @@
                        + (scheme%gravity(2) - state%ay(i)) * sum_ry) / sum_w
                 rel_u = sum_uw / sum_w - state%u(i)
                 rel_v = sum_vw / sum_w - state%v(i)
-                normal_rel = rel_u * state%normal_x(i) + rel_v * state%normal_y(i)
-                state%u_viscous(i) = state%u(i) + rel_u - 2.0_wp * normal_rel * state%normal_x(i)
-                state%v_viscous(i) = state%v(i) + rel_v - 2.0_wp * normal_rel * state%normal_y(i)
+                if (scheme%walls == WALLS_NO_SLIP) then
+                    ! 2 u_w - u_f: the fluid's velocity relative to the wall reversed
+                    state%u_viscous(i) = state%u(i) - rel_u
+                    state%v_viscous(i) = state%v(i) - rel_v
+                else
+                    normal_rel = rel_u * state%normal_x(i) + rel_v * state%normal_y(i)
+                    state%u_viscous(i) = state%u(i) + rel_u &
+                        - 2.0_wp * normal_rel * state%normal_x(i)
+                    state%v_viscous(i) = state%v(i) + rel_v &
+                        - 2.0_wp * normal_rel * state%normal_y(i)
+                end if
                 state%rho(i) = tait_density(p_w, scheme%rho0, scheme%c0, scheme%gamma)
             else
                 ! a dry wall (most of a dam-break tank): at rest density, no pow()
@@ -152,8 +162,8 @@
     end subroutine GRADIENT_NAME
 
     !> The pair loop compiled for the scheme's terms; with `dissipation` present, the
-    !> one that also sums the energy each stabilising term takes out and the wall
-    !> condition's work.
+    !> one that also sums the energy each stabilising and viscous term takes out and
+    !> the wall condition's work.
     subroutine DISPATCH_NAME(state, cells, scheme, max_acceleration, dissipation)
         type(particle_state_t), intent(inout) :: state
         type(cell_list_t), intent(in) :: cells
@@ -165,78 +175,68 @@
         if (state%n_boundary > 0) call BOUNDARY_NAME(state, cells, scheme)
         if (scheme%diffusion == DIFFUSION_ANTUONO) call GRADIENT_NAME(state, cells, scheme)
         with_av = scheme%alpha > 0.0_wp
+#define SET_ARGUMENTS state, cells, scheme, max_acceleration, dissipation
         if (present(dissipation)) then
-            select case (scheme%diffusion)
-            case (DIFFUSION_MOLTENI)
-                if (with_av) then
-                    call RATES_AV_MOLTENI_ENERGY(state, cells, scheme, max_acceleration, dissipation)
-                else
-                    call RATES_MOLTENI_ENERGY(state, cells, scheme, max_acceleration, dissipation)
-                end if
-            case (DIFFUSION_ANTUONO)
-                if (with_av) then
-                    call RATES_AV_ANTUONO_ENERGY(state, cells, scheme, max_acceleration, dissipation)
-                else
-                    call RATES_ANTUONO_ENERGY(state, cells, scheme, max_acceleration, dissipation)
-                end if
-            case default
-                if (with_av) then
-                    call RATES_AV_ENERGY(state, cells, scheme, max_acceleration, dissipation)
-                else
-                    call RATES_PLAIN_ENERGY(state, cells, scheme, max_acceleration, dissipation)
-                end if
-            end select
+            if (scheme%viscosity > 0.0_wp) then
+#define ENERGY 1
+#define WITH_VISCOSITY 1
+#include "sph_rates_set_names.inc"
+#include "sph_rates_dispatch_set.inc"
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
+            else
+#define WITH_VISCOSITY 0
+#include "sph_rates_set_names.inc"
+#include "sph_rates_dispatch_set.inc"
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
+#undef ENERGY
+            end if
             return
         end if
-        select case (scheme%diffusion)
-        case (DIFFUSION_MOLTENI)
-            if (with_av) then
-                call RATES_AV_MOLTENI(state, cells, scheme, max_acceleration)
-            else
-                call RATES_MOLTENI(state, cells, scheme, max_acceleration)
-            end if
-        case (DIFFUSION_ANTUONO)
-            if (with_av) then
-                call RATES_AV_ANTUONO(state, cells, scheme, max_acceleration)
-            else
-                call RATES_ANTUONO(state, cells, scheme, max_acceleration)
-            end if
-        case default
-            if (with_av) then
-                call RATES_AV(state, cells, scheme, max_acceleration)
-            else
-                call RATES_PLAIN(state, cells, scheme, max_acceleration)
-            end if
-        end select
+#undef SET_ARGUMENTS
+#define SET_ARGUMENTS state, cells, scheme, max_acceleration
+#define ENERGY 0
+        if (scheme%viscosity > 0.0_wp) then
+#define WITH_VISCOSITY 1
+#include "sph_rates_set_names.inc"
+#include "sph_rates_dispatch_set.inc"
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
+        else
+#define WITH_VISCOSITY 0
+#include "sph_rates_set_names.inc"
+#include "sph_rates_dispatch_set.inc"
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
+        end if
+#undef ENERGY
+#undef SET_ARGUMENTS
     end subroutine DISPATCH_NAME
 
+! every loop: each set of terms, without and with the energy accounting, without and
+! with the laminar viscosity
 #define ENERGY 0
-#define SET_PLAIN RATES_PLAIN
-#define SET_AV RATES_AV
-#define SET_MOLTENI RATES_MOLTENI
-#define SET_AV_MOLTENI RATES_AV_MOLTENI
-#define SET_ANTUONO RATES_ANTUONO
-#define SET_AV_ANTUONO RATES_AV_ANTUONO
+#define WITH_VISCOSITY 0
+#include "sph_rates_set_names.inc"
 #include "sph_rates_loop_set.inc"
-#undef SET_PLAIN
-#undef SET_AV
-#undef SET_MOLTENI
-#undef SET_AV_MOLTENI
-#undef SET_ANTUONO
-#undef SET_AV_ANTUONO
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
+#define WITH_VISCOSITY 1
+#include "sph_rates_set_names.inc"
+#include "sph_rates_loop_set.inc"
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
 #undef ENERGY
 #define ENERGY 1
-#define SET_PLAIN RATES_PLAIN_ENERGY
-#define SET_AV RATES_AV_ENERGY
-#define SET_MOLTENI RATES_MOLTENI_ENERGY
-#define SET_AV_MOLTENI RATES_AV_MOLTENI_ENERGY
-#define SET_ANTUONO RATES_ANTUONO_ENERGY
-#define SET_AV_ANTUONO RATES_AV_ANTUONO_ENERGY
+#define WITH_VISCOSITY 0
+#include "sph_rates_set_names.inc"
 #include "sph_rates_loop_set.inc"
-#undef SET_PLAIN
-#undef SET_AV
-#undef SET_MOLTENI
-#undef SET_AV_MOLTENI
-#undef SET_ANTUONO
-#undef SET_AV_ANTUONO
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
+#define WITH_VISCOSITY 1
+#include "sph_rates_set_names.inc"
+#include "sph_rates_loop_set.inc"
+#include "sph_rates_set_unnames.inc"
+#undef WITH_VISCOSITY
 #undef ENERGY

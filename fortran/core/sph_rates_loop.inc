@@ -1,12 +1,22 @@
 ! One instantiation of the fused rate loop: continuity, momentum and, when compiled
-! in, artificial viscosity and density diffusion. Set before including:
+! in, artificial viscosity, laminar viscosity and density diffusion. Set before including:
 !   RATES_NAME, KERNEL_GRADIENT_SHAPE, KERNEL_SIGMA, SUPPORT_FACTOR, WITH_AV (0/1),
-!   DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono), ENERGY (0/1).
+!   WITH_VISCOSITY (0/1), DIFFUSION_FORM (0 off, 1 Molteni-Colagrossi, 2 Antuono),
+!   ENERGY (0/1).
+! The laminar viscous term is Morris, Fox & Zhu (1997) with mu = rho nu:
+!   a_i += sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / r_ij^2 u_ij
+!        = nu / rho_i sum_j (rho_i + rho_j) V_j F(r_ij) u_ij,   grad_i W_ij = F(r_ij) x_ij,
+! u_ij = u_i - u_j; boundary particles enter with u_viscous (their free-slip mirror or
+! their no-slip velocity 2 u_w - u_extrapolated, see the boundary pass). Morris writes
+! r^2 + eta^2, eta^2 = 0.01 h^2, against r -> 0; but x_ij . grad W / r^2 = F(r) is finite
+! at r = 0 for all three kernels (KERNEL_GRADIENT_SHAPE), and that eta lowers the
+! lattice's Laplacian by 1.5 % at every resolution (a steady Poiseuille profile 1.6 %
+! too fast at 40 particles across, tests/test_poiseuille.py), so it is left out.
 ! Terms compiled out cost nothing: no flag is tested inside the loop. With ENERGY 1
 ! (the energy budget: an extra argument) the loop also sums what each stabilising term
 ! takes out of the fluid's energy, and the work of the wall condition:
-!   viscous:   - sum over pairs of the viscous pair force times the pair's relative
-!              velocity (fluid pairs once, fluid-boundary pairs with the wall's own
+!   viscous:   - sum over pairs of the viscous pair force (artificial and laminar)
+!              times the pair's relative velocity (fluid pairs once, fluid-boundary pairs with the wall's own
 !              velocity), so that the power of the boundary's viscous force is left
 !              to the work of the boundary;
 !   diffusive: - sum_i V_i p_i / rho_i D_i, the elastic energy the diffusion removes;
@@ -58,8 +68,17 @@
             real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij, div_ij
             real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
             real(wp) :: av_coeff, diff_coeff
+#if WITH_AV || WITH_VISCOSITY
+            real(wp) :: u_i_viscous, v_i_viscous
+#endif
 #if WITH_AV
-            real(wp) :: sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous
+            real(wp) :: sum_avx, sum_avy, pair_viscosity
+#endif
+#if WITH_VISCOSITY
+            real(wp) :: nu, sum_lvx, sum_lvy, pair_laminar, du_viscous, dv_viscous
+#endif
+#if WITH_VISCOSITY && ENERGY
+            real(wp) :: sum_lv_power
 #endif
 #if WITH_AV && ENERGY
             real(wp) :: sum_av_power
@@ -80,6 +99,9 @@
             support2 = (SUPPORT_FACTOR * h)**2
             av_coeff = scheme%alpha * h * scheme%c0 * scheme%rho0
             diff_coeff = scheme%delta * h * scheme%c0
+#if WITH_VISCOSITY
+            nu = scheme%viscosity
+#endif
             max_acceleration = 0.0_wp
             viscous_rate = 0.0_wp
             diffusive_rate = 0.0_wp
@@ -94,8 +116,18 @@
             !$omp firstprivate(segments_cell) &
             !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
             !$omp private(du_ij, dv_ij, p_ij, div_ij, sum_div, sum_px, sum_py, acc_x, acc_y) &
+#if WITH_AV || WITH_VISCOSITY
+            !$omp private(u_i_viscous, v_i_viscous) &
+#endif
 #if WITH_AV
-            !$omp private(sum_avx, sum_avy, pair_viscosity, u_i_viscous, v_i_viscous) &
+            !$omp private(sum_avx, sum_avy, pair_viscosity) &
+#endif
+#if WITH_VISCOSITY
+            !$omp shared(nu) &
+            !$omp private(sum_lvx, sum_lvy, pair_laminar, du_viscous, dv_viscous) &
+#endif
+#if WITH_VISCOSITY && ENERGY
+            !$omp private(sum_lv_power) &
 #endif
 #if WITH_AV && ENERGY
             !$omp private(sum_av_power) &
@@ -121,11 +153,20 @@
                 sum_div = 0.0_wp
                 sum_px = 0.0_wp
                 sum_py = 0.0_wp
+#if WITH_AV || WITH_VISCOSITY
+                u_i_viscous = u_viscous(i)
+                v_i_viscous = v_viscous(i)
+#endif
 #if WITH_AV
                 sum_avx = 0.0_wp
                 sum_avy = 0.0_wp
-                u_i_viscous = u_viscous(i)
-                v_i_viscous = v_viscous(i)
+#endif
+#if WITH_VISCOSITY
+                sum_lvx = 0.0_wp
+                sum_lvy = 0.0_wp
+#endif
+#if WITH_VISCOSITY && ENERGY
+                sum_lv_power = 0.0_wp
 #endif
 #if DIFFUSION_FORM > 0
                 sum_diffusion = 0.0_wp
@@ -181,6 +222,21 @@
                         sum_av_power = sum_av_power &
                             + (1.0_wp - 0.5_wp * fluid_weight(j)) * pair_viscosity * div_ij
 #endif
+#if WITH_VISCOSITY
+                        ! (rho_i + rho_j) (x_ij . V_j grad_i W) / r^2 = (rho_i + rho_j) f:
+                        ! taken with the sign that makes it >= 0 (f <= 0)
+                        pair_laminar = -(rhoi + rho(j)) * f
+                        du_viscous = u_viscous(j) - u_i_viscous
+                        dv_viscous = v_viscous(j) - v_i_viscous
+                        sum_lvx = sum_lvx + pair_laminar * du_viscous
+                        sum_lvy = sum_lvy + pair_laminar * dv_viscous
+#endif
+#if WITH_VISCOSITY && ENERGY
+                        ! its power on the pair's relative velocity, the boundary's taken
+                        ! with the wall's own velocity (as the artificial viscosity's)
+                        sum_lv_power = sum_lv_power + (1.0_wp - 0.5_wp * fluid_weight(j)) &
+                            * pair_laminar * (du_viscous * du_ij + dv_viscous * dv_ij)
+#endif
 #if DIFFUSION_FORM > 0
                         ! psi_ij . grad W, psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / r^2 [- gradients];
                         ! (x_j - x_i) . V_j grad W / r^2 = -f since grad W is along x_i - x_j
@@ -204,6 +260,13 @@
 #endif
 #if WITH_AV && ENERGY
                 viscous_rate = viscous_rate + av_coeff * volume(i) * sum_av_power
+#endif
+#if WITH_VISCOSITY
+                acc_x = acc_x + nu / rhoi * sum_lvx
+                acc_y = acc_y + nu / rhoi * sum_lvy
+#endif
+#if WITH_VISCOSITY && ENERGY
+                viscous_rate = viscous_rate + nu * volume(i) * sum_lv_power
 #endif
 #if ENERGY
                 wall_rate = wall_rate + volume(i) * sum_wall_power

@@ -1,6 +1,7 @@
-! The fused pair loop for each set of switched-on terms, for the current ENERGY (0/1), under
-! the names SET_PLAIN, SET_AV, SET_MOLTENI, SET_AV_MOLTENI, SET_ANTUONO and SET_AV_ANTUONO.
-! Included twice by sph_rates_kernel_passes.inc.
+! The fused pair loop for each set of switched-on terms, for the current ENERGY (0/1) and
+! WITH_VISCOSITY (0/1), under the names SET_PLAIN, SET_AV, SET_MOLTENI, SET_AV_MOLTENI,
+! SET_ANTUONO and SET_AV_ANTUONO (sph_rates_set_names.inc). Included four times by
+! sph_rates_kernel_passes.inc.
 
 #define WITH_AV 0
 #define DIFFUSION_FORM 0

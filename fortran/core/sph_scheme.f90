@@ -2,8 +2,9 @@
 !> and time-step controls, plus the status codes every core routine returns.
 module sph_scheme
     use sph_kinds, only: wp
-    use sph_codes, only: KERNEL_WENDLAND_C2, SHIFTING_OFF, DIFFUSION_OFF, DIFFUSION_MOLTENI, DIFFUSION_ANTUONO, REINIT_OFF, &
-        REINIT_SHEPARD, REINIT_MLS, STATUS_OK, STATUS_NON_FINITE, &
+    use sph_codes, only: KERNEL_WENDLAND_C2, SHIFTING_OFF, WALLS_FREE_SLIP, DIFFUSION_OFF, &
+        DIFFUSION_MOLTENI, DIFFUSION_ANTUONO, REINIT_OFF, REINIT_SHEPARD, REINIT_MLS, &
+        STATUS_OK, STATUS_NON_FINITE, &
         STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_INVALID_INPUT, STATUS_STOP_REQUESTED
     implicit none
     private
@@ -31,6 +32,8 @@ module sph_scheme
         real(wp) :: dt_collapse_ratio = 1.0e-4_wp  ! of the acoustic step cfl h / c0
         integer :: shifting = SHIFTING_OFF
         real(wp) :: dx = 0.0_wp                    ! particle spacing, for the shifting
+        real(wp) :: viscosity = 0.0_wp             ! kinematic, laminar term, 0 = off
+        integer :: walls = WALLS_FREE_SLIP         ! what the walls show the viscous terms
     end type scheme_t
 
 end module sph_scheme
