@@ -80,8 +80,8 @@ class Probe:
 
     @classmethod
     def dissipation(cls) -> list["Probe"]:
-        """Energy taken out of the fluid since t = 0 by the artificial viscosity and by
-        the density diffusion, each summed from its own term in the pair loop, and the
+        """Energy taken out of the fluid since t = 0 by the viscosity (artificial and
+        laminar together) and by the density diffusion, each summed from its own term in the pair loop, and the
         work of the wall condition: the boundary particles' pressure acting on the
         fluid's motion relative to them, which a physical wall does not do [J/m]."""
         return [cls("viscous_dissipation", VISCOUS_DISSIPATION, unit="J/m"),

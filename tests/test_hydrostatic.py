@@ -8,10 +8,12 @@ free-surface level within 0.5 dx of where it started.
 import pytest
 
 from pysph_f.scenes import HydrostaticTank
+from pysph_f.scheme import Scheme
 
 
-def run_tank(resolution, t_star):
-    tank = HydrostaticTank(depth=1.0, width=2.0, resolution=resolution)
+def run_tank(resolution, t_star, scheme=None):
+    tank = HydrostaticTank(depth=1.0, width=2.0, resolution=resolution,
+                           **({} if scheme is None else {"scheme": scheme}))
     solver = tank.solver()
     level0 = tank.mean_surface_level(solver.particles)
     solver.advance_to(t_star * tank.time_scale)
@@ -35,6 +37,18 @@ def test_initial_state_is_hydrostatic():
 def test_hydrostatic_tank_coarse():
     """H/dx = 20 to t sqrt(g/H) = 50: the issue's tolerances at half its resolution."""
     check_still_water(*run_tank(20, 50.0))
+
+
+@pytest.mark.slow
+def test_hydrostatic_tank_coarse_with_water_viscosity_and_no_slip_walls():
+    """The same with the laminar viscosity of water (nu = 1e-6 m^2/s) and no-slip
+    walls (issue 13): the same tolerances. Measured: pressure error 0.92 % (0.91 %
+    inviscid with free-slip walls), max |u| 2.5e-3 sqrt(gH) (1.1e-3; the artificial
+    viscosity sees the no-slip walls too). Marked slow for its 45 s."""
+    tank, solver, level0 = run_tank(20, 50.0, Scheme(viscosity=1e-6, walls="no_slip"))
+    print(f"pressure error {tank.pressure_error(solver.particles):.4f}, "
+          f"max speed {tank.max_speed(solver.particles):.2e} sqrt(gH)")
+    check_still_water(tank, solver, level0)
 
 
 @pytest.mark.slow
