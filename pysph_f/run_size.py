@@ -127,8 +127,9 @@ def estimate_scene(scene, t_end: float, probe_interval: float | None = None,
     radius = scene.scheme.support_factor * h
     cells = _finite((2 * (domain.hi[0] - domain.lo[0]) / radius + 3)
                     * (2 * (domain.hi[1] - domain.lo[1]) / radius + 3))
-    # the acoustic limit alone: the flow's own speed only shortens the steps further
-    dt = scene.scheme.cfl * h / scene.c0
+    # the acoustic (and viscous) limit alone: the flow's own speed only shortens the
+    # steps further
+    dt = scene.scheme.time_step_bound(h, scene.c0)
     preparation = scene.preparation_time if t_start == 0.0 else 0.0
     steps = _finite((t_end - t_start + preparation) / dt)
     span = max(t_end - t_start, 0.0)

@@ -114,6 +114,12 @@ class Scheme:
         number("force_cfl", 0.0, 0.5, lo_open=True)
         number("viscosity", 0.0, 1e3)
 
+    def time_step_bound(self, h: float, c0: float) -> float:
+        """The longest step the core can take at rest [s]: the acoustic limit
+        cfl h / c0 and, with a viscosity, the viscous one 0.125 h^2 / nu."""
+        dt = self.cfl * h / c0
+        return min(dt, 0.125 * h * h / self.viscosity) if self.viscosity > 0 else dt
+
     @property
     def support_factor(self) -> float:
         """Kernel support radius in units of h."""

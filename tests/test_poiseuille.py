@@ -126,6 +126,7 @@ def test_start_up_and_steady_profile_at_20_across():
           f"{acoustic_dt:.4g} s")
     assert solver.stats.dt_max == pytest.approx(viscous_dt, rel=1e-12)
     assert solver.stats.dt_min == solver.stats.dt_max and viscous_dt < acoustic_dt
+    assert solver.scheme.time_step_bound(solver.h, solver.c0) == pytest.approx(viscous_dt)
 
 
 def test_laminar_dissipation_closes_the_energy_budget():

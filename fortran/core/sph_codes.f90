@@ -28,8 +28,8 @@ module sph_codes
     integer(ip), parameter :: SHIFTING_DELTA_PLUS = 1    ! Sun et al. 2017
 
     ! the velocity the wall's dummy particles show the viscous terms (Adami et al. 2012)
-    integer(ip), parameter :: WALLS_FREE_SLIP = 0       ! mirror of the fluid's, normal part reversed
-    integer(ip), parameter :: WALLS_NO_SLIP = 1         ! 2 u_wall - u_extrapolated
+    integer(ip), parameter :: WALLS_FREE_SLIP = 0    ! the fluid's, its normal part reversed
+    integer(ip), parameter :: WALLS_NO_SLIP = 1      ! 2 u_wall - u_extrapolated
 
     ! particle kinds
     integer(ip), parameter :: KIND_FLUID = 0

@@ -16,9 +16,9 @@
 ! (the energy budget: an extra argument) the loop also sums what each stabilising term
 ! takes out of the fluid's energy, and the work of the wall condition:
 !   viscous:   - sum over pairs of the viscous pair force (artificial and laminar)
-!              times the pair's relative velocity (fluid pairs once, fluid-boundary pairs with the wall's own
-!              velocity), so that the power of the boundary's viscous force is left
-!              to the work of the boundary;
+!              times the pair's relative velocity (fluid pairs once, fluid-boundary
+!              pairs with the wall's own velocity), so that the power of the
+!              boundary's viscous force is left to the work of the boundary;
 !   diffusive: - sum_i V_i p_i / rho_i D_i, the elastic energy the diffusion removes;
 !   wall:      sum over fluid-boundary pairs of V_i V_w p_w (u_w - u_i) . grad_i W_iw, the
 !              power of the boundary particles' pressure on the fluid's motion relative

@@ -134,5 +134,5 @@ class Scene(ABC):
                 "reference_speed": self.reference_speed, "time_scale": self.time_scale,
                 "mach": self.reference_speed / self.c0,
                 "acoustic_dt": self.scheme.cfl * self.scheme.h_ratio * self.dx / self.c0,
-                "estimated_steps": math.ceil(self.default_t_end * self.c0
-                                             / (self.scheme.cfl * self.scheme.h_ratio * self.dx))}
+                "estimated_steps": math.ceil(self.default_t_end / self.scheme.time_step_bound(
+                    self.scheme.h_ratio * self.dx, self.c0))}
