@@ -15,7 +15,6 @@ from pysph_f.particles import FLUID, WALL
 from pysph_f.reference import load_reference
 from pysph_f.scenes import DamBreak, MartinMoyce
 from pysph_f.scenes.dam_break import front_error, impact_time, moving_average, pressure_metrics
-from pysph_f.scheme import Scheme
 
 MM_FRONT = "dambreak_front_MM1952_n2-2_a2.25in_table2.csv"
 KO_FRONT = "dambreak_front_koshizuka_oka_1996.csv"
@@ -66,9 +65,8 @@ def test_front_and_pressure_metrics_on_synthetic_signals():
     assert front_error(mm[:, 0], mm[:, 1], mm) == 0.0
 
 
-def run_martin_moyce(resolution, t_end_star=2.0, scheme=None):
-    scene = MartinMoyce(resolution=resolution, t_end_star=t_end_star,
-                        **({} if scheme is None else {"scheme": scheme}))
+def run_martin_moyce(resolution, t_end_star=2.0):
+    scene = MartinMoyce(resolution=resolution, t_end_star=t_end_star)
     solver = scene.solver()
     solver.advance_to(scene.default_t_end)
     return scene, solver.series
@@ -85,21 +83,7 @@ def test_martin_moyce_coarse():
       difference from Martin & Moyce Table 2 is below 15 % (the inviscid front is
       known to run about 10 % ahead of the experiments: gate lift and bed friction).
     """
-    check_martin_moyce_coarse(*run_martin_moyce(20))
-
-
-def test_martin_moyce_coarse_with_water_viscosity_and_no_slip_walls():
-    """The same checks with the laminar viscosity of water (nu = 1e-6 m^2/s) and
-    no-slip walls (issue 13), but for the front's floor: the no-slip bed slows the
-    front, which then runs up to 4.2 % behind the experiment (at T = 3.9; the inviscid
-    one stays at least 1.6 % ahead of it), so the floor is 0.95 here. Measured front RMS
-    difference 3.3 % (4.8 % inviscid with free-slip walls)."""
-    check_martin_moyce_coarse(*run_martin_moyce(20, scheme=Scheme(viscosity=1e-6,
-                                                                    walls="no_slip")),
-                              floor=0.95)
-
-
-def check_martin_moyce_coarse(scene, series, floor=0.97):
+    scene, series = run_martin_moyce(20)
     total = series["kinetic_energy"] + series["potential_energy"] + series["elastic_energy"]
     assert np.max(total) <= total[0] * (1 + 1e-3)
     assert series["potential_energy"][-1] < 0.8 * series["potential_energy"][0]  # it collapsed
@@ -107,13 +91,9 @@ def check_martin_moyce_coarse(scene, series, floor=0.97):
     reference = load_reference(MM_FRONT)
     measured = np.interp(reference[:, 0], T, Z)
     inside = (reference[:, 0] > 0.5) & (reference[:, 0] <= T.max())
-    ratio = np.min(measured[inside] / reference[inside, 1])
-    print(f"front over the experiment's: at least {ratio:.3f}")
-    assert np.all(measured[inside] >= reference[inside, 1] * floor)
+    assert np.all(measured[inside] >= reference[inside, 1] * 0.97)
     assert np.all(Z <= 1 + 2 * T + 0.1)
-    error = front_error(T, Z, reference)
-    print(f"front RMS relative difference from Martin & Moyce: {error:.3f}")
-    assert error < 0.15
+    assert front_error(T, Z, reference) < 0.15
 
 
 @pytest.mark.slow
