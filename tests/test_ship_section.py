@@ -144,3 +144,46 @@ def test_wedge_crest_as_deforming_section_and_as_rigid_plate():
     rows = compare_with_rigid_plate(20)
     assert all(difference < 1.0 for _, difference, _ in rows)
     assert all(abs(crest) < 0.02 for _, _, crest in rows)
+
+
+def test_built_in_wedge_case_end_to_end(tmp_path):
+    """`ship-2dt-wedge` coarse, run and plotted: the profiles, the wave-pattern figure
+    and its structured surface for ParaView (a VTK grid of one point per snapshot and
+    column, its heights those of the profiles)."""
+    import xml.etree.ElementTree as ElementTree
+
+    from pysph_f.cases import load_case
+    from pysph_f.io import RunDirectory
+    from pysph_f.post.figures import make_figures
+    from pysph_f.post.run_view import RunView
+    from pysph_f.post.ship_section import wave_pattern
+    from pysph_f.run import start_run
+
+    case = load_case("ship-2dt-wedge", ["scene.resolution=8", "scene.xi_end=0.05"])
+    assert start_run(case, tmp_path / "wedge").ok
+    made = {path.name for path in make_figures(tmp_path / "wedge")}
+    assert {"profiles.png", "wave_pattern.png", "wave_pattern.vts"} <= made
+    x, y, zeta = wave_pattern(RunView(RunDirectory(tmp_path / "wedge")))
+    grid = ElementTree.parse(tmp_path / "wedge" / "figures" / "wave_pattern.vts").getroot()
+    heights = [array for array in grid.iter("DataArray") if array.get("Name") == "zeta"][0]
+    values = np.array(heights.text.split(), dtype=float)
+    assert values.size == len(x) * len(y)
+    np.testing.assert_allclose(values.reshape(len(y), len(x)).T,
+                               np.where(np.isfinite(zeta), zeta, 0.0), rtol=1e-5, atol=1e-9)
+    assert np.nanmax(zeta) > 0.0      # the bow wave rose
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("hull", "kayak", "is not one of"),
+    ("body", "rigid_plate", "only for the wedge"),
+    ("half_width", 0.3, "reflected by the far wall"),
+    ("depth", 0.22, "under the keel"),
+    ("xi_end", 1.5, "beyond the hull"),
+])
+def test_bad_parameters_name_themselves(key, value, message):
+    changes = {key: value}
+    if key == "body":
+        changes["hull"] = "wigley"
+    with pytest.raises(CaseError, match=message) as error:
+        ShipSection(**changes)
+    assert key in str(error.value)

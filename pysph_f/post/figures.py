@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 
 from ..io.run_directory import RunDirectory
-from . import dam_break, hydrostatic, rotating_patch, sloshing
+from . import dam_break, hydrostatic, rotating_patch, ship_section, sloshing
 from .animation import COLOURS, animate
 from .free_surface import detect_free_surface
 from .interpolation import Grid, interpolate
@@ -38,6 +38,7 @@ SCENE_FIGURES: dict[str, Callable[[RunView, Path], dict[str, Path]]] = {
     "martin-moyce": dam_break.figures,
     "sloshing": sloshing.figures,
     "rotating-patch": rotating_patch.figures,
+    "ship-section": ship_section.figures,
 }
 
 #: scene name -> colour of the animation's particles (default "pressure")

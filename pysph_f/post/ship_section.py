@@ -1,0 +1,133 @@
+"""Figures of the 2D+t ship section, and the 3D wave pattern rebuilt from it.
+
+    profiles.png       free-surface profiles zeta(y) across the plane at a dozen
+                       sections, with the hull's half-breadth at the waterline
+    wave_pattern.png   the 3D wave pattern zeta(x = U t, y): a plan-view contour map
+                       (the bow wave along the hull and its spread) and a 3D surface
+    wave_pattern.vts   the same surface as a VTK structured grid (ParaView opens it):
+                       points (x, y, zeta) with zeta as point data
+
+The transverse plane at time t holds the section at x = U t behind the stem, so the
+snapshots, stacked by x, are the pattern the ship leaves (Colagrossi & Colicchio;
+the source paper's Figure 0.1, right). zeta(y) is the highest fluid particle's centre
+plus dx/2 in dx-wide columns (ShipSection.surface_profile).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+
+from .plots import ParticleFigure
+
+
+def wave_pattern(run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """x behind the stem [m] at each snapshot, y across [m], zeta(x, y) [m] (NaN
+    inside the hull and where a column holds no fluid)."""
+    scene = run.scene
+    lpp = scene.hull_shape.lpp
+    rows, y = [], None
+    for index in range(len(run.times)):
+        snapshot = run.snapshot(index)
+        y, zeta = scene.surface_profile(snapshot.particle_set())
+        xi = snapshot.time / scene.time_scale
+        inside = y < scene.hull_shape.half_breadth(min(xi, scene.hull_shape.xi_max), [0.0])[0]
+        rows.append(np.where(inside, np.nan, zeta))
+    return run.times / scene.time_scale * lpp, y, np.array(rows)
+
+
+def profiles(run, folder: Path) -> Path:
+    scene = run.scene
+    x, y, zeta = wave_pattern(run)
+    lpp, draft = scene.hull_shape.lpp, scene.hull_shape.draft
+    figure = ParticleFigure(8.0, 4.2)
+    ax = figure.subplots(1, 1)[0, 0]
+    picks = np.unique(np.linspace(0, len(x) - 1, min(12, len(x))).astype(int))
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, len(picks)))
+    for colour, index in zip(colours, picks):
+        ax.plot(y / lpp, zeta[index] / draft, color=colour, lw=1.0,
+                label=f"x/LPP = {x[index] / lpp:.3f}")
+        side = scene.hull_shape.half_breadth(min(x[index] / lpp, scene.hull_shape.xi_max),
+                                             [0.0])[0]
+        ax.axvline(side / lpp, color=colour, lw=0.5, ls=":")
+    ax.set_xlabel("y / LPP")
+    ax.set_ylabel(r"$\zeta$ / T")
+    ax.set_title(f"{run.name}: free surface across the plane (dotted: the hull's "
+                 f"waterline half-breadth)", fontsize=10)
+    ax.legend(fontsize=7, ncol=2)
+    return figure.save(folder / "profiles.png")
+
+
+def pattern_figure(run, folder: Path) -> Path:
+    scene = run.scene
+    x, y, zeta = wave_pattern(run)
+    lpp, draft = scene.hull_shape.lpp, scene.hull_shape.draft
+    figure = ParticleFigure(12.0, 5.0)
+    plan = figure.figure.add_subplot(1, 2, 1)
+    grid_x, grid_y = np.meshgrid(x / lpp, y / lpp, indexing="ij")
+    levels = np.linspace(np.nanmin(zeta) / draft, np.nanmax(zeta) / draft, 21)
+    filled = plan.contourf(grid_x, grid_y, zeta / draft, levels=levels, cmap="RdBu_r")
+    plan.contour(grid_x, grid_y, zeta / draft, levels=levels[::2], colors="k",
+                 linewidths=0.3)
+    hull_x = np.linspace(0.0, x[-1] / lpp, 200)
+    hull_y = [scene.hull_shape.half_breadth(min(xi, scene.hull_shape.xi_max), [0.0])[0] / lpp
+              for xi in hull_x]
+    plan.fill_between(hull_x, 0.0, hull_y, color="0.3")
+    plan.set_xlabel("x / LPP (behind the stem)")
+    plan.set_ylabel("y / LPP")
+    plan.set_aspect("equal")
+    figure.figure.colorbar(filled, ax=plan, shrink=0.8).set_label(r"$\zeta$ / T")
+    surface = figure.figure.add_subplot(1, 2, 2, projection="3d")
+    shown = np.where(np.isfinite(zeta), zeta, np.nan) / draft
+    surface.plot_surface(grid_x, grid_y, shown, cmap="RdBu_r", vmin=levels[0],
+                         vmax=levels[-1], linewidth=0, antialiased=True)
+    surface.set_xlabel("x / LPP")
+    surface.set_ylabel("y / LPP")
+    surface.set_zlabel(r"$\zeta$ / T")
+    surface.view_init(elev=35, azim=-120)
+    figure.figure.suptitle(f"{run.name}: wave pattern rebuilt from the 2D+t plane "
+                           f"(Fr = {scene.froude:g}, T/dx = {scene.resolution})", fontsize=10)
+    return figure.save(folder / "wave_pattern.png")
+
+
+def write_structured_surface(path: Path, x: np.ndarray, y: np.ndarray,
+                             zeta: np.ndarray) -> Path:
+    """zeta(x, y) as a VTK XML structured grid; NaN (inside the hull) as zeta = 0
+    with a `wet` flag of 0."""
+    wet = np.isfinite(zeta)
+    height = np.where(wet, zeta, 0.0)
+    grid_x, grid_y = np.meshgrid(x, y, indexing="ij")
+    # VTK runs x fastest
+    points = np.column_stack([grid_x.T.ravel(), grid_y.T.ravel(), height.T.ravel()])
+    n_x, n_y = len(x), len(y)
+
+    def block(values) -> str:
+        return " ".join(f"{value:.6g}" for value in np.ravel(values))
+
+    text = f"""<?xml version="1.0"?>
+<VTKFile type="StructuredGrid" version="0.1" byte_order="LittleEndian">
+  <StructuredGrid WholeExtent="0 {n_x - 1} 0 {n_y - 1} 0 0">
+    <Piece Extent="0 {n_x - 1} 0 {n_y - 1} 0 0">
+      <PointData Scalars="zeta">
+        <DataArray type="Float64" Name="zeta" format="ascii">{block(height.T)}</DataArray>
+        <DataArray type="Int32" Name="wet" format="ascii">{block(wet.T.astype(int))}</DataArray>
+      </PointData>
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">{block(points)}</DataArray>
+      </Points>
+    </Piece>
+  </StructuredGrid>
+</VTKFile>
+"""
+    path.write_text(text)
+    return path
+
+
+def figures(run, folder: Path) -> dict[str, Path]:
+    x, y, zeta = wave_pattern(run)
+    return {"profiles": profiles(run, folder),
+            "wave_pattern": pattern_figure(run, folder),
+            "wave_pattern_vts": write_structured_surface(folder / "wave_pattern.vts",
+                                                         x, y, zeta)}
