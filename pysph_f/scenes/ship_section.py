@@ -49,7 +49,8 @@ class ShipSection(Scene):
     xi_end        the last section of the run, as x / LPP behind the stem
     half_width    the plane's extent from the centre plane [m]
     depth         water depth [m]
-    freeboard     height of the hull's side above the waterline [m]
+    freeboard     height of the hull's side above the waterline [m] (default 2 T: the
+                  bow wave climbs the side)
     resolution    T / dx
     body          "deforming" (the hull section), or "rigid_plate" (the wedge only: a
                   rigid block whose side moves at U tan(half_angle), the same section)
@@ -88,7 +89,7 @@ class ShipSection(Scene):
         self.resolution = checks.resolution("resolution", self.resolution, 4, "T/dx")
         self.gravity = checks.gravity("gravity", self.gravity)
         if self.freeboard is None:
-            self.freeboard = self.hull_shape.draft
+            self.freeboard = 2.0 * self.hull_shape.draft
         self.freeboard = checks.length("freeboard", self.freeboard)
         if self.xi_end > self.hull_shape.xi_max:
             raise CaseError("xi_end", f"{self.xi_end:g} is beyond the hull description's "
@@ -226,7 +227,8 @@ class ShipSection(Scene):
 
     def domain(self) -> Domain:
         pad = (self.scheme.wall_layers() + 2) * self.dx
-        top = self.freeboard + 2 * self.hull_shape.draft
+        # room for the bow wave's jets and splashes above the hull
+        top = self.freeboard + 6 * self.hull_shape.draft
         return Domain(lo=(-pad - (self.half_width if self.body == "rigid_plate" else 0.0),
                           -self.depth - pad),
                       hi=(self.half_width + pad, top))
