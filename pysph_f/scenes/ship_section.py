@@ -163,11 +163,29 @@ class ShipSection(Scene):
                                           rest_density=self.scheme.rho0)
 
     def estimated_particles(self) -> float:
-        layers = self.scheme.wall_layers()
-        return run_size.block_particles(self.half_width, self.depth, self.dx) \
-            + run_size.box_wall_particles(self.half_width, self.depth + self.freeboard,
-                                          self.dx, layers) \
-            + 2 * layers * (self.hull_shape.draft + self.freeboard) / self.dx
+        """The particles particles() builds (the body's the law creates are counted by
+        particle_capacity), without building them."""
+        dx, layers = self.dx, self.scheme.wall_layers()
+        total = run_size.block_particles(self.half_width, self.depth, dx) \
+            + run_size.box_wall_particles(self.half_width, self.depth + self.freeboard, dx,
+                                          layers)
+        if not math.isfinite(total):
+            return total
+        # the centre plane's wall above the cut (particles() drops them)
+        n_up = math.floor((self.depth + self.freeboard) / dx + 1e-9) + layers
+        up = -self.depth - layers * dx + (np.arange(n_up) + 0.5) * dx
+        total -= layers * int(np.count_nonzero(up > self._centre_plane_cut()))
+        if self.body == "rigid_plate":
+            total += len(self._rigid_block().x)
+        return float(total)
+
+    def _centre_plane_cut(self) -> float:
+        """Above this height the centre plane's fixed wall gives way to the body: the
+        rigid block, or the deforming section's own particles above the shallowest keel
+        of the run."""
+        if self.body == "rigid_plate":
+            return -self.draft
+        return max(self.hull_shape.keel(xi)[0] for xi in np.linspace(0.0, self.xi_end, 65))
 
     def particles(self) -> ParticleSet:
         dx, rho0, layers = self.dx, self.scheme.rho0, self.scheme.wall_layers()
@@ -177,14 +195,8 @@ class ShipSection(Scene):
                                        layers)
         parts = [fluid]
         if self.body == "rigid_plate":
-            # the rigid block stands where the centre plane's wall would, above the keel
-            keep = ~((x < 0) & (y > -self.draft))
             parts.append(self._rigid_block())
-        else:
-            # above the keel the section's own particles stand on the centre plane
-            shallowest = max(self.hull_shape.keel(xi)[0]
-                             for xi in np.linspace(0.0, self.xi_end, 65))
-            keep = ~((x < 0) & (y > shallowest))
+        keep = ~((x < 0) & (y > self._centre_plane_cut()))
         x, y, nx, ny, area = x[keep], y[keep], nx[keep], ny[keep], area[keep]
         parts.insert(1, walls(x, y, nx, ny, area, rho0))
         return ParticleSet.concatenate(parts)
