@@ -4,4 +4,7 @@ import sys
 
 from .cli import main
 
-sys.exit(main())
+# guarded: the worker processes of a sweep's LocalCluster (multiprocessing's spawn)
+# import the main module again, as __mp_main__, and must not run the command line
+if __name__ == "__main__":
+    sys.exit(main())

@@ -7,11 +7,12 @@
     pysph-f info DIR
     pysph-f bench [--quick | --full] [--measure NAME] [--variant NAME] [--out DIR] [--threads N]
     pysph-f stress [--quick] [--only NAME ...] [--out DIR]
+    pysph-f sweep CASE --vary KEY=SPEC [--vary ...] --out DIR [--set ...] [--scheduler ADDRESS]
 
 Exit status: 0 done; 2 a bad case or command line (one line on stderr naming the key
 and the reason, before anything runs); 3 the simulation failed (the last good state
-is written and summary.json names the cause); 130 interrupted (restart it with
---restart).
+is written and summary.json names the cause; for a sweep, a point failed); 130
+interrupted (restart it with --restart; a sweep, with the same command).
 """
 
 from __future__ import annotations
@@ -103,6 +104,26 @@ def _parser() -> argparse.ArgumentParser:
                         help=f"only these cases ({', '.join(stress_cases())})")
     stress.add_argument("--out", type=Path, default=Path("runs/stress"),
                         help="output folder (default runs/stress)")
+
+    sweep = commands.add_parser("sweep", help="run a case over a grid of its parameters on "
+                                              "Dask: one run folder per point, sweep.csv")
+    sweep.add_argument("case", help="built-in case name or a case file FILE.toml")
+    sweep.add_argument("--vary", action="append", required=True, metavar="KEY=SPEC",
+                       help="a swept key and its values: a range a:b:n (n values, a and b "
+                            "included) or a list v1,v2,... (repeatable: the grid of all)")
+    sweep.add_argument("--out", type=Path, required=True,
+                       help="the sweep folder (the same command continues the sweep in it)")
+    sweep.add_argument("--set", dest="overrides", action="append", default=[],
+                       metavar="SECTION.KEY=VALUE", help="override a case key at every point")
+    sweep.add_argument("--scheduler", metavar="ADDRESS",
+                       help="a running Dask scheduler (tcp://host:8786); default: a "
+                            "LocalCluster on this machine")
+    sweep.add_argument("--workers", type=int,
+                       help="LocalCluster worker processes (default: one per core, at most "
+                            "one per point)")
+    sweep.add_argument("--threads", type=int,
+                       help="OpenMP threads per run (default: the cores over the workers)")
+    sweep.add_argument("--quiet", action="store_true", help="no progress display")
     return parser
 
 
@@ -198,7 +219,14 @@ def _run_directory(path: Path) -> RunDirectory:
 def _command_plot(args) -> int:
     from .post.figures import make_figures
     from .run import record_figures
+    from .sweep import SWEEP_FILE
 
+    if os.path.lexists(args.directory / SWEEP_FILE):
+        from .post.sweep import sweep_figures
+
+        for path in sweep_figures(args.directory):
+            print(path)
+        return EXIT_OK
     directory = _run_directory(args.directory)
     if os.path.lexists(directory.figures) and not directory.figures.is_dir():
         raise CaseError(input_files.shown(directory.figures), "is not a folder: the figures "
@@ -261,6 +289,29 @@ def _command_bench(args) -> int:
     return EXIT_OK
 
 
+def _command_sweep(args) -> int:
+    from .progress import SweepProgress
+    from .sweep import Sweep
+
+    sweep = Sweep(args.case, args.vary, args.out, args.overrides)
+    progress = None if args.quiet else SweepProgress(f"sweep {sweep.case_name}",
+                                                     len(sweep.points))
+    try:
+        rows = sweep.run(scheduler=args.scheduler, workers=args.workers, threads=args.threads,
+                         progress=progress)
+    except KeyboardInterrupt:
+        finished = sum(row["status"] in ("ok", "failed") for row in sweep.table())
+        _say(f"sweep {sweep.case_name}: interrupted, {finished} of {len(sweep.points)} points "
+             f"finished (in {args.out / 'sweep.csv'}); the same command continues the rest")
+        return EXIT_INTERRUPTED
+    statuses = [row["status"] for row in rows]
+    failed = [row["point"] for row in rows if row["status"] != "ok"]
+    _say(f"sweep {sweep.case_name}: {statuses.count('ok')} of {len(rows)} points ok"
+         + (f"; not ok: {', '.join(failed[:5])}{', ...' if len(failed) > 5 else ''}"
+            if failed else "") + f"; table in {args.out / 'sweep.csv'}")
+    return EXIT_FAILED if failed else EXIT_OK
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
@@ -276,6 +327,8 @@ def main(argv: list[str] | None = None) -> int:
             return _command_bench(args)
         elif args.command == "stress":
             return _command_stress(args)
+        elif args.command == "sweep":
+            return _command_sweep(args)
         return EXIT_OK
     except CaseError as error:
         _say(f"error: {error}")

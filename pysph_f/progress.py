@@ -55,3 +55,46 @@ class ProgressDisplay:
         else:
             self.stream.write(self.line(t, steps) + "\n")
         self.stream.flush()
+
+
+class SweepProgress:
+    """Progress of a parameter sweep (pysph_f.sweep): points finished, running and
+    failed, and the time left at the rate the points of this session finished
+    (points found finished on disk count as done but not in the rate)."""
+
+    def __init__(self, label: str, total: int, stream: TextIO | None = None,
+                 log_interval: float = 10.0):
+        self.label = label
+        self.total = total
+        self.stream = stream if stream is not None else sys.stderr
+        self.interactive = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.min_interval = 0.5 if self.interactive else log_interval
+        self._started = time.perf_counter()
+        self._finished_before = 0
+        self._last_shown = -float("inf")
+        self._last_state = None
+
+    def start(self, finished_before: int) -> None:
+        self._started, self._finished_before = time.perf_counter(), finished_before
+
+    def line(self, done: int, running: int, failed: int) -> str:
+        elapsed = time.perf_counter() - self._started
+        finished_now = done + failed - self._finished_before
+        left = self.total - done - failed
+        eta = elapsed * left / finished_now if finished_now > 0 else float("nan")
+        return (f"{self.label}: {done} of {self.total} done, {running} running, "
+                f"{failed} failed | {_clock(elapsed)} | "
+                f"ETA {_clock(eta) if eta == eta else '?'}")
+
+    def update(self, done: int, running: int, failed: int, final: bool = False) -> None:
+        now = time.perf_counter()
+        state = (done, running, failed)
+        if not final and (state == self._last_state and not self.interactive
+                          or now - self._last_shown < self.min_interval):
+            return
+        self._last_shown, self._last_state = now, state
+        if self.interactive:
+            self.stream.write("\r" + self.line(*state) + "\033[K" + ("\n" if final else ""))
+        else:
+            self.stream.write(self.line(*state) + "\n")
+        self.stream.flush()

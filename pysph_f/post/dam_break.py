@@ -22,11 +22,11 @@ from pathlib import Path
 import numpy as np
 
 from ..reference import load_reference
-from ..scenes.dam_break import (front_error, moving_average, pressure_metrics)
+from ..scenes.dam_break import P1_LOW_PASS, front_error, moving_average, pressure_metrics
 from .plots import ParticleFigure
 
 SNAPSHOT_TIMES = (1.0, 2.0, 3.0, 5.0, 6.0, 7.0)
-LOW_PASS_WINDOW = 0.05
+LOW_PASS_WINDOW = P1_LOW_PASS
 FRONT_REFERENCES = {
     "Martin & Moyce (1952) Table 2": "dambreak_front_MM1952_n2-2_a2.25in_table2.csv",
     "Koshizuka & Oka (1996)": "dambreak_front_koshizuka_oka_1996.csv",

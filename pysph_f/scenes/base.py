@@ -88,6 +88,12 @@ class Scene(ABC):
         """Prescribed motion of the body particles, if any."""
         return None
 
+    def key_results(self, times, probes) -> dict:
+        """The few numbers that sum up a run of this scene, from its probe series
+        (``probes[name]`` sampled at ``times``): the columns a parameter sweep gathers
+        (pysph_f.sweep), name -> value. Names carry their unit or scale."""
+        return {}
+
     def estimated_particles(self) -> float:
         """Particles the scene will build, from its geometry alone (nothing is built):
         what pysph_f.run_size checks before a run. By default the most that the

@@ -31,6 +31,10 @@ from . import checks
 from .base import Scene
 from .building import still_water, walls
 
+#: the running mean over which P1 is read, in t sqrt(g/H) (the figures, the bench, the
+#: key results): the acoustic ringing of a weakly compressible run is no impact load
+P1_LOW_PASS = 0.05
+
 
 @dataclass
 class DamBreak(Scene):
@@ -163,6 +167,23 @@ class DamBreak(Scene):
 
     def pressure_star(self, pressure: np.ndarray) -> np.ndarray:
         return pressure / (self.scheme.rho0 * self.gravity * self.column_height)
+
+    def key_results(self, times, probes) -> dict:
+        """The front's arrival at the downstream wall (the first time the front probe is
+        within dx of it) and, at P1 (the first pressure probe), the peak and the impact
+        time (the first pass of 0.2) of p/(rho g H) low-passed over P1_LOW_PASS; times
+        in t sqrt(g/H), NaN where it did not happen."""
+        t_star = np.asarray(times, dtype=float) / self.time_scale
+        front = np.asarray(probes["front"], dtype=float)
+        arrived = np.nonzero(front >= self.tank_length - self.dx)[0]
+        results = {"front_arrival_t*": float(t_star[arrived[0]]) if arrived.size else math.nan}
+        if self.pressure_probes and t_star.size:
+            p_star = self.pressure_star(np.asarray(probes[self.probe_name(
+                self.pressure_probes[0])], dtype=float))
+            smooth = moving_average(t_star, p_star, P1_LOW_PASS)
+            results.update({"P1_peak_p*": float(np.max(smooth)),
+                            "P1_impact_t*": impact_time(t_star, smooth)})
+        return results
 
 
 def front_error(T: np.ndarray, Z: np.ndarray, reference: np.ndarray, z_max: float = 3.5) -> float:

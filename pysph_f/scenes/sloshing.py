@@ -544,11 +544,26 @@ class SloshingTank(Scene):
 
     def highlights(self) -> dict:
         """The derived quantities ``pysph-f cases`` prints."""
-        values = {"h": self.depth, "T1": self.natural_period, "T": self.forcing_period,
-                  "T/T1": self.forcing_period / self.natural_period}
+        values = {"h": self.depth, "h/L": self.filling, "T1": self.natural_period,
+                  "T": self.forcing_period, "T/T1": self.forcing_period / self.natural_period}
         if self.forcing == "sway":
             values["A/L"] = self.sway_amplitude / self.breadth
         return values
+
+    def key_results(self, times, probes) -> dict:
+        """The largest elevation above the still level at each wall probe [m], the
+        largest pressure on the walls [Pa] (every pressure probe) and the largest
+        horizontal force on the tank, |F_x| [N/m]; each over the whole run, unfiltered."""
+        def largest(values):
+            values = np.asarray(values, dtype=float)
+            values = values[np.isfinite(values)]
+            return float(values.max()) if values.size else math.nan
+
+        pressures = [probes[name] for name in self.pressure_probe_positions()]
+        return {"eta_left_max_m": largest(probes["eta_left"]) - self.depth,
+                "eta_right_max_m": largest(probes["eta_right"]) - self.depth,
+                "p_wall_max_Pa": max((largest(p) for p in pressures), default=math.nan),
+                "force_x_max_N/m": largest(np.abs(probes["force_x"]))}
 
     def summary(self) -> dict:
         return {**super().summary(), "natural_period_T1": self.natural_period,

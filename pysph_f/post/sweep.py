@@ -1,0 +1,136 @@
+"""The figures of a parameter sweep (``pysph-f plot DIR`` on a sweep folder), drawn from
+its sweep.csv and, for the references, its points' resolved case files.
+
+    figures/response.png   sloshing: the largest wall elevation over L against T/T1, one
+                           line per filling h/L, with linear theory's steady amplitude at
+                           the same probes (dashed) and the lid (dotted) beside it
+    figures/RESULT.png     any other scene: each key result against the first swept key,
+                           one line per combination of the others
+
+Failed points are crosses at the foot of the axes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..sweep import RUN_COLUMNS, read_record, read_table
+from .plots import ParticleFigure
+
+#: T/T1 closer to 1 than this has no finite linear steady amplitude worth drawing
+RESONANCE_GAP = 0.004
+
+
+def _number(value) -> float:
+    return float(value) if isinstance(value, (int, float)) else math.nan
+
+
+def _mark_failed(ax, xs) -> None:
+    if xs:
+        ax.plot(xs, np.zeros(len(xs)), "x", color="tab:red", ms=7, clip_on=False,
+                transform=ax.get_xaxis_transform(), label="failed")
+
+
+def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -> list[Path]:
+    """The response map: max(eta_left, eta_right) / L against T/T1 per filling."""
+    from ..cases import load_case
+
+    groups: dict[float, list[dict]] = {}
+    for row in rows:
+        groups.setdefault(round(_number(row.get("h/L")), 6), []).append(row)
+    figure = ParticleFigure(7.5, 4.8)
+    ax = figure.subplots(1, 1)[0, 0]
+    colours = iter(["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown",
+                    "tab:pink", "tab:olive", "tab:cyan"] * 8)
+    failed, top = [], 0.0
+    amplitude = None
+    for filling, members in sorted(groups.items()):
+        colour = next(colours)
+        ok = sorted((row for row in members if row["status"] == "ok"),
+                    key=lambda row: _number(row["T/T1"]))
+        failed += [_number(row["T/T1"]) for row in members if row["status"] in
+                   ("failed", "error")]
+        if not ok:
+            continue
+        breadth = _number(ok[0]["h"]) / filling
+        ratio = np.array([_number(row["T/T1"]) for row in ok])
+        eta = np.array([max(_number(row["eta_left_max_m"]), _number(row["eta_right_max_m"]))
+                        for row in ok]) / breadth
+        top = max(top, float(np.nanmax(eta)))
+        ax.plot(ratio, eta, "o-", color=colour, lw=1.4, ms=4, label=f"SPH, h/L = {filling:g}")
+        scene = load_case(str(folder / ok[0]["point"] / "case.toml")).scene
+        amplitude = scene.sway_amplitude / scene.breadth
+        grid = np.linspace(min(ratio.min(), 0.8), max(ratio.max(), 1.2), 161)
+        grid = grid[np.abs(grid - 1.0) > RESONANCE_GAP]
+        linear = np.array([max(dataclasses.replace(scene, period=None, period_ratio=float(r))
+                               .linear_amplitudes().values()) for r in grid]) / scene.breadth
+        below = grid < 1.0  # the two branches, not joined across the resonance
+        ax.plot(grid[below], linear[below], "--", color=colour, lw=0.9,
+                label=f"linear theory, h/L = {filling:g}")
+        ax.plot(grid[~below], linear[~below], "--", color=colour, lw=0.9)
+        ax.axhline((scene.tank_height - scene.depth) / scene.breadth, color=colour, ls=":",
+                   lw=0.8)
+    _mark_failed(ax, failed)
+    ax.set_ylim(0.0, 1.3 * top if top > 0 else 1.0)
+    ax.set_xlabel(r"$T / T_1$ (linear theory's first natural period)")
+    ax.set_ylabel(r"largest wall elevation $\eta_{max} / L$")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    title = f"{record.get('case', 'sloshing')}: response over the sweep"
+    if amplitude is not None:
+        title += f", sway A/L = {amplitude:g}; dotted: the lid"
+    ax.set_title(title, fontsize=9)
+    return [figure.save(out / "response.png")]
+
+
+def key_results(folder: Path, record: dict, rows: list[dict], out: Path) -> list[Path]:
+    """Each key result against the first swept key, one line per value of the others."""
+    keys = [item["key"] for item in record.get("vary", [])]
+    skip = {"point", *keys, *RUN_COLUMNS, *record.get("highlights", [])}
+    results = [column for column in (rows[0] if rows else {}) if column not in skip]
+    first, others = keys[0], keys[1:]
+    paths = []
+    for result in results:
+        figure = ParticleFigure(6.5, 4.2)
+        ax = figure.subplots(1, 1)[0, 0]
+        lines: dict[tuple, list[dict]] = {}
+        for row in rows:
+            lines.setdefault(tuple(row[key] for key in others), []).append(row)
+        for label, members in lines.items():
+            ok = [row for row in members if row["status"] == "ok"]
+            ax.plot([_number(row[first]) for row in ok], [_number(row[result]) for row in ok],
+                    "o-", ms=4, label=", ".join(f"{key} = {value:g}" if isinstance(value, float)
+                                                else f"{key} = {value}"
+                                                for key, value in zip(others, label)) or None)
+        _mark_failed(ax, [_number(row[first]) for row in rows
+                          if row["status"] in ("failed", "error")])
+        ax.set_xlabel(first)
+        ax.set_ylabel(result)
+        ax.grid(alpha=0.3)
+        if others or any(row["status"] in ("failed", "error") for row in rows):
+            ax.legend(fontsize=7)
+        ax.set_title(f"{record.get('case')}: {result}", fontsize=9)
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in result)
+        paths.append(figure.save(out / f"{name}.png"))
+    return paths
+
+
+#: scene name -> function(folder, record, rows, figures folder) -> paths
+SWEEP_FIGURES = {"sloshing": sloshing_response}
+
+
+def sweep_figures(folder) -> list[Path]:
+    """Write the sweep's figures into its figures/ folder; returns their paths."""
+    folder = Path(folder)
+    record, rows = read_record(folder), read_table(folder)
+    out = folder / "figures"
+    out.mkdir(exist_ok=True)
+    make = SWEEP_FIGURES.get(record.get("scene"), key_results)
+    if make is sloshing_response and not {"T/T1", "h/L", "eta_left_max_m"} <= set(
+            rows[0] if rows else {}):
+        make = key_results
+    return make(folder, record, rows, out)

@@ -1,0 +1,154 @@
+"""Parameter sweeps on Dask (pysph_f.sweep): the grid and its checks before anything
+runs, and a LocalCluster of 2 workers running 4 points of a coarse sloshing tank (a
+few tenths of a second each), one of which fails on purpose; running the sweep again
+skips the finished points and continues an interrupted one from its checkpoint."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from pysph_f import cli
+from pysph_f.scenes import DamBreak
+from pysph_f.sweep import Sweep, parse_vary, point_state, read_table
+
+# L/dx = 27 (the shallowest water, h = 0.3 L, two kernel supports deep), no settling,
+# 0.3 s; T = 0.002 T1 shakes the tank at 8 x 10^5 g: a particle leaves the tank within
+# fifty steps
+COARSE = ["scene.resolution=27", "scene.settle_periods=0", "run.t_end=0.3"]
+RATIOS = "scene.period_ratio=0.9,1.0,1.1,0.002"
+FAILING = "period_ratio=0.002"
+
+
+def test_ranges_and_lists():
+    assert parse_vary("scene.period_ratio=0.8:1.2:9").values == (
+        0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2)
+    assert parse_vary("scene.resolution=20:40:3").values == (20, 30, 40)
+    assert parse_vary("scene.resolution=20:40:4").values[1] == pytest.approx(20 + 20 / 3)
+    assert parse_vary("scheme.kernel=wendland_c2,cubic_spline").values == (
+        "wendland_c2", "cubic_spline")
+    assert parse_vary(" scene.filling = 0.3, 0.35 ").values == (0.3, 0.35)
+
+
+def test_grid_of_two_keys():
+    sweep = Sweep("sloshing", [RATIOS, "scene.filling=0.3,0.35"], "unused", COARSE)
+    assert len(sweep.points) == 8
+    assert sweep.points[1].name == "period_ratio=0.9,filling=0.35"
+    assert sweep.points[1].case.scene.filling == 0.35
+    assert sweep.points[1].case.scene.period_ratio == 0.9
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["--vary", "scene.fillng=0.3"], "--vary scene.fillng=0.3: unknown key; did you mean filling?"),
+    (["--vary", "scene.filling=0.3,1.2"], "--vary scene.filling=1.2: the water depth 1.2 m "
+                                          "reaches the tank height"),
+    (["--vary", "scene.filling=0.3:0.4"], "--vary scene.filling: the range '0.3:0.4' is not a:b:n"),
+    (["--vary", "scene.filling=0.3:0.4:1"], "n = 1 must be a whole number from 2"),
+    (["--vary", "scene.filling=0.3:x:3"], "b = 'x' is not a finite number"),
+    (["--vary", "scene.filling=0.3,,0.4"], "has an empty value"),
+    (["--vary", "scene.filling=0.3,0.30"], "repeats the value 0.3"),
+    (["--vary", "scene.filling"], "expected KEY=SPEC"),
+    (["--vary", "filling=0.3"], "KEY as section.key"),
+    (["--vary", "solver.cfl=0.2"], "unknown table 'solver'"),
+    (["--vary", "case.name=a,b"], "cannot be swept"),
+    (["--vary", "scene.filling=0.3", "--vary", "scene.filling=0.35"], "is given twice"),
+    (["--vary", "scene.filling=0.3", "--set", "scene.filling=0.35"], "also given with --set"),
+    (["--vary", "scene.motion_table=a/b.csv"], "cannot be part of a folder name"),
+    (["--vary", "scene.filling=0.2,0.35"], "scene.resolution: 27 is too coarse: the water is "
+                                           "5.4 particles deep"),
+    (["--vary", "scene.filling=0.35", "--workers", "0"], "--workers: must be a whole number"),
+])
+def test_bad_sweeps_are_one_line_before_anything_runs(arguments, message, tmp_path, capsys):
+    out = tmp_path / "sweep"
+    argv = ["sweep", "sloshing", *arguments, "--out", str(out)]
+    for text in COARSE:
+        if not any(text.startswith(a.partition("=")[0] + "=") for a in arguments):
+            argv += ["--set", text]
+    assert cli.main(argv) == cli.EXIT_BAD_CASE
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and message in error, error
+    assert not out.exists()
+
+
+def test_dam_break_key_results():
+    scene = DamBreak(resolution=20)
+    t_star = np.linspace(0.0, 4.0, 801)
+    times = t_star * scene.time_scale
+    front = np.minimum(scene.column_length + 2.0 * t_star * scene.column_height,
+                       scene.tank_length)
+    p_star = np.where(t_star > 2.5, 1.2, 0.0)
+    probes = {"front": front, scene.probe_name(scene.pressure_probes[0]):
+              p_star * scene.scheme.rho0 * scene.gravity * scene.column_height}
+    results = scene.key_results(times, probes)
+    arrival = (scene.tank_length - scene.dx - scene.column_length) / (2 * scene.column_height)
+    assert results["front_arrival_t*"] == pytest.approx(arrival, abs=0.006)
+    assert results["P1_peak_p*"] == pytest.approx(1.2)
+    assert results["P1_impact_t*"] == pytest.approx(2.5, abs=0.03)
+
+
+@pytest.fixture(scope="module")
+def swept(tmp_path_factory):
+    """The 4 points on a LocalCluster of 2 worker processes."""
+    out = tmp_path_factory.mktemp("sweep") / "ratios"
+    sweep = Sweep("sloshing", [RATIOS], out, COARSE)
+    return sweep, sweep.run(workers=2, threads=1)
+
+
+def test_every_point_is_a_run_and_a_row(swept):
+    sweep, rows = swept
+    assert [row["point"] for row in rows] == [point.name for point in sweep.points]
+    by_point = {row["point"]: row for row in rows}
+    failing = by_point.pop(FAILING)
+    assert failing["status"] == "failed"
+    assert "a fluid particle left the domain" in failing["error"]
+    for name, row in by_point.items():
+        assert row["status"] == "ok" and row["error"] == "", row
+        assert row["t"] == pytest.approx(0.3) and row["threads"] == 1 and row["wall_s"] > 0
+        summary = json.loads((sweep.out / name / "summary.json").read_text())
+        assert summary["status"] == "ok"
+        # the key results are the run's probe extremes
+        probes = summary["probes"]
+        assert row["eta_left_max_m"] == pytest.approx(probes["eta_left"]["max"] - 0.35)
+        assert row["force_x_max_N/m"] == pytest.approx(max(probes["force_x"]["max"],
+                                                           -probes["force_x"]["min"]))
+        assert row["p_wall_max_Pa"] == pytest.approx(max(
+            v["max"] for k, v in probes.items() if k.startswith("p_")))
+    table = read_table(sweep.out)
+    assert [row["status"] for row in table] == [row["status"] for row in rows]
+    assert table[0]["T/T1"] == pytest.approx(0.9) and table[0]["scene.period_ratio"] == 0.9
+    assert math.isfinite(table[0]["eta_right_max_m"])
+
+
+def test_plot_draws_the_response(swept, capsys):
+    sweep, _ = swept
+    assert cli.main(["plot", str(sweep.out)]) == cli.EXIT_OK
+    assert (sweep.out / "figures" / "response.png").stat().st_size > 10_000
+
+
+def test_running_again_skips_finished_and_continues_interrupted(swept):
+    sweep, rows = swept
+    resumed = sweep.points[1].directory
+    summary_file = resumed / "summary.json"
+    summary = json.loads(summary_file.read_text())
+    summary["status"] = "interrupted"  # as Ctrl-C leaves it, its checkpoint at the end
+    summary_file.write_text(json.dumps(summary))
+    assert point_state(resumed) == "resume"
+    before = {point.name: (point.directory / "summary.json").read_text()
+              for point in sweep.points if point.directory != resumed}
+
+    again = Sweep("sloshing", [RATIOS], sweep.out, COARSE).run(workers=2, threads=1)
+
+    assert [row["status"] for row in again] == [row["status"] for row in rows]
+    after = json.loads(summary_file.read_text())
+    assert after["status"] == "ok" and after["restarts"] == 1
+    for name, text in before.items():  # finished and failed runs are not run again
+        assert (sweep.out / name / "summary.json").read_text() == text
+
+
+def test_another_sweep_is_refused_in_the_folder(swept, capsys):
+    sweep, _ = swept
+    argv = ["sweep", "sloshing", "--vary", RATIOS, "--out", str(sweep.out),
+            "--set", "scene.resolution=30", "--set", "scene.settle_periods=0"]
+    assert cli.main(argv) == cli.EXIT_BAD_CASE
+    assert "holds a sweep of another case or other --set keys" in capsys.readouterr().err
