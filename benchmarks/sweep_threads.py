@@ -12,6 +12,7 @@ Prints the wall time of each (the sweep's includes starting and stopping its clu
 and the machine's load average before each, which says what others took of it.
 
     python benchmarks/sweep_threads.py [--points 0.9,0.95,1.05,1.1] [--periods 2]
+        [--only serial-1 sweep-2x1 serial-1 sweep-2x1]   # any order, repeats allowed
 """
 
 from __future__ import annotations
@@ -50,19 +51,20 @@ def main() -> None:
     print(f"sloshing, L/dx = {args.resolution}, {args.periods:g} periods, T/T1 = "
           f"{args.points}; {os.cpu_count()} CPUs")
     try:
-        for name in args.only:
+        for k, name in enumerate(args.only):
             load = os.getloadavg()[0]
             if name.startswith("serial"):
                 threads = name.split("-")[1]
                 wall = sum(pysph_f("run", "sloshing", *common, "--set",
                                    f"scene.period_ratio={ratio}", "--threads", threads,
-                                   "--out", f"{name}/{ratio}", "--quiet", "--no-plot",
+                                   "--out", f"{k}-{name}/{ratio}", "--quiet", "--no-plot",
                                    cwd=folder) for ratio in ratios)
             else:
                 workers, threads = name.split("-")[1].split("x")
                 wall = pysph_f("sweep", "sloshing", *common, "--vary",
                                f"scene.period_ratio={args.points}", "--workers", workers,
-                               "--threads", threads, "--out", name, "--quiet", cwd=folder)
+                               "--threads", threads, "--out", f"{k}-{name}", "--quiet",
+                               cwd=folder)
             print(f"{name:<10} {wall:7.1f} s   (load average before: {load:.2f})", flush=True)
     finally:
         shutil.rmtree(folder, ignore_errors=True)

@@ -180,7 +180,7 @@ class _Run:
         during a call of the core stops it between two steps: that state is
         checkpointed and the summary marked "interrupted"; during the output between
         two calls they end the run as Ctrl-C does (the last checkpoint is kept)."""
-        with _sigterm_as_interrupt():
+        with sigterm_as_interrupt():
             return self._advance()
 
     def _advance(self) -> RunResult:
@@ -241,7 +241,7 @@ def _output_faults(path):
 
 
 @contextlib.contextmanager
-def _sigterm_as_interrupt():
+def sigterm_as_interrupt():
     """SIGTERM raises KeyboardInterrupt in Python code for the duration (in the main
     thread; elsewhere Python cannot set handlers), so that a terminated run ends as
     an interrupted one rather than with its summary left at "running"."""

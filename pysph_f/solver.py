@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import signal
 import threading
 import time as _time
 from dataclasses import dataclass
@@ -205,9 +206,15 @@ class Solver:
         THREADS.before_call()
         # signals reach Python only in the main thread, and only once the core returns:
         # there, the core notes them and stops between two steps instead
-        stop_on_signals = threading.current_thread() is threading.main_thread()
+        stop_on_signals = _STOP_IN_ANY_THREAD or \
+            threading.current_thread() is threading.main_thread()
         if stop_on_signals:
             _core.arm_stop_signals()
+            if _STOP_IN_ANY_THREAD and _STOP_ASKED:  # it came between two calls
+                _core.disarm_stop_signals()
+                signum = _STOP_ASKED
+                clear_stop()
+                raise StopRequested(signum, self.t, self.step)
         started = _time.perf_counter()
         try:
             _core.advance(state_real, state_int, int_options, real_options,
@@ -322,6 +329,38 @@ def threads() -> int:
     """The most OpenMP threads the core will use (all of them unless fewer cores are
     free, where the count is not fixed)."""
     return THREADS.most
+
+
+#: arm the core's stop on SIGINT and SIGTERM in any thread, not only in the main one,
+#: and the signal that came while the core was not running (stop_signals_in_any_thread)
+_STOP_IN_ANY_THREAD = False
+_STOP_ASKED = 0
+
+
+def stop_signals_in_any_thread(on: bool = True) -> None:
+    """Let SIGINT and SIGTERM stop the step loop between two steps in whatever thread
+    calls the core, as they do in the main thread: for a process whose runs go in a
+    thread of their own, as in a sweep's Dask worker, where a signal should stop the
+    run, which then saves its state (pysph_f.run), rather than the main thread. Called
+    in the main thread, it also makes the two signals there only note that a stop was
+    asked, which the next call of the core honours: a signal between two calls (an
+    output being written) is not lost, nor does it end the process."""
+    global _STOP_IN_ANY_THREAD
+    _STOP_IN_ANY_THREAD = bool(on)
+    if on and threading.current_thread() is threading.main_thread():
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, _note_stop)
+
+
+def _note_stop(signum, frame) -> None:
+    global _STOP_ASKED
+    _STOP_ASKED = signum
+
+
+def clear_stop() -> None:
+    """Forget a stop noted between two calls of the core (a new run starts)."""
+    global _STOP_ASKED
+    _STOP_ASKED = 0
 
 
 def set_threads(n: int | None) -> None:

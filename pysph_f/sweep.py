@@ -38,9 +38,10 @@ anew. A worker that dies (kill -9, out of memory) costs only the run it held: th
 LocalCluster's scheduler gives up on that task at once (allowed-failures 0; the sweep
 keeps no more tasks out than the cluster has threads), and the sweep submits the point
 once more, which continues from its
-checkpoint; a second death is that point's error. Ctrl-C stops the sweep: the running
-tasks are cancelled, the workers shut down, sweep.csv holds every finished point and the
-same command continues the rest.
+checkpoint; a second death is that point's error. Ctrl-C (or SIGTERM) stops the sweep:
+the runs in flight stop between two steps and checkpoint (the core's stop on signals is
+armed in the worker's thread, pysph_f.solver.stop_signals_in_any_thread), the workers
+shut down, sweep.csv holds every finished point and the same command continues the rest.
 """
 
 from __future__ import annotations
@@ -54,11 +55,14 @@ import json
 import logging
 import math
 import os
+import signal
 import time
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import urlparse
+
+from distributed import WorkerPlugin
 
 from . import input_files, run_size
 from .cases import SECTIONS, Case, apply_overrides, case_from_document, read_case_document
@@ -74,6 +78,10 @@ TABLE_FILE = "sweep.csv"
 MOST_VALUES = 10_000
 #: a run's summary statuses that the sweep continues from the checkpoint
 RESUMABLE = ("running", "interrupted", "output failed")
+#: after Ctrl-C, how long [s] the runs in flight have to stop by themselves (the
+#: workers had the terminal's SIGINT too) before their workers get one, and how much
+#: longer they have to write their checkpoints
+STOP_GRACE, STOP_WAIT = 5.0, 30.0
 #: a point's status in sweep.csv: ok, failed (the run's failure, in error), error (an
 #: exception, or its worker died twice), interrupted (continued by the next sweep) or
 #: not run; then the run's own columns
@@ -256,10 +264,14 @@ def run_point(document: dict, name: str, directory: str, threads) -> dict:
     was interrupted, on ``threads`` OpenMP threads (a count, or host -> count). Returns
     the run's part of its sweep.csv row; a failure is a row, never an exception."""
     from .run import restart_run, start_run
-    from .solver import set_threads
+    from .solver import clear_stop, set_threads, stop_signals_in_any_thread
 
     count = _threads_here(threads)
     set_threads(count)
+    # the run goes in a thread of the worker: SIGINT or SIGTERM stops it there, between
+    # two steps, with its state checkpointed (pysph_f.run), as in a run of its own
+    stop_signals_in_any_thread()
+    clear_stop()
     path = Path(directory)
     error = ""
     case = None
@@ -272,6 +284,8 @@ def run_point(document: dict, name: str, directory: str, threads) -> dict:
             start_run(case, path, overwrite=True)
     except CaseError as fault:
         error = str(fault)
+    except KeyboardInterrupt:  # stopped while it prepared its state: nothing to keep
+        return {**run_outcome(path, None), "status": "interrupted"}
     except Exception as fault:  # noqa: BLE001 - a run's crash is its row, not the sweep's
         error = f"{type(fault).__name__}: {input_files.first_line(fault, 300)}"
     row = run_outcome(path, case)
@@ -463,7 +477,11 @@ class Sweep:
             progress.total = len(self.points)
             progress.start(len(self.points) - len(todo))
         if todo:
-            with _cluster(scheduler, workers, threads, len(todo)) as (client, plan):
+            from .run import sigterm_as_interrupt
+
+            # SIGTERM (a batch system's stop) ends the sweep as Ctrl-C does
+            with sigterm_as_interrupt(), \
+                    _cluster(scheduler, workers, threads, len(todo)) as (client, plan):
                 self._execute(client, todo, plan, rows, progress)
         elif progress is not None:
             _show(progress, rows, 0, final=True)
@@ -486,10 +504,6 @@ class Sweep:
         slots, last_asked = 1, -math.inf
         try:
             while futures or queue:
-                if time.monotonic() - last_asked > 2.0:
-                    slots, last_asked = max(1, sum(client.nthreads().values())), time.monotonic()
-                while queue and len(futures) < slots:
-                    submit(queue.pop(0), False)
                 ended = [future for future in futures if future.done()]
                 for future in ended:
                     point, retried = futures.pop(future)
@@ -507,18 +521,51 @@ class Sweep:
                     rows[point.name] = self._row(point, outcome)
                 if ended:
                     self.write_table([rows[point.name] for point in self.points])
+                if time.monotonic() - last_asked > 2.0:
+                    slots, last_asked = max(1, sum(client.nthreads().values())), time.monotonic()
+                while queue and len(futures) < slots:
+                    submit(queue.pop(0), False)
                 if progress is not None:
                     _show(progress, rows, len(futures))
                 if not ended:
                     time.sleep(0.1)
         except KeyboardInterrupt:
-            client.cancel(list(futures))
+            self._stop_runs(client, futures, rows)
             raise
         finally:
             rows.update({point.name: self._row(point) for point, _ in futures.values()})
             self.write_table([rows[point.name] for point in self.points])
             if progress is not None:
                 _show(progress, rows, 0, final=True)
+
+
+    def _stop_runs(self, client, futures: dict, rows: dict) -> None:
+        """After Ctrl-C: the runs in flight stop between two steps and checkpoint. On a
+        terminal the workers of a LocalCluster had the Ctrl-C too (one process group);
+        those still running after STOP_GRACE get a SIGINT of their own (a LocalCluster's
+        only: the workers of a cluster of one's own are not ours to signal, and their
+        runs go on to their end). Then the rest is cancelled."""
+        pids = {}
+        if getattr(client, "pysph_f_local", False):
+            with contextlib.suppress(Exception):
+                pids = client.run(os.getpid)
+        deadline = time.monotonic() + STOP_GRACE
+        signalled = False
+        while futures and time.monotonic() < deadline + STOP_WAIT:
+            for future in [future for future in futures if future.done()]:
+                point, _ = futures.pop(future)
+                if future.status == "finished":
+                    rows[point.name] = self._row(point, future.result())
+            if not signalled and time.monotonic() > deadline and futures and pids:
+                with contextlib.suppress(Exception):
+                    busy = {address for address, keys in client.processing().items()
+                            if {future.key for future in futures} & set(keys)}
+                    for address in busy:
+                        with contextlib.suppress(OSError, KeyError):
+                            os.kill(pids[address], signal.SIGINT)
+                signalled = True
+            time.sleep(0.1)
+        client.cancel(list(futures))
 
 
 def _show(progress: SweepProgress, rows: dict, running: int, final: bool = False) -> None:
@@ -564,12 +611,29 @@ def _cluster(scheduler: str | None, workers: int | None, threads: int | None, po
                                            silence_logs=logging.CRITICAL)
     client = distributed.Client(cluster)
     try:
+        # worker processes of our own, which Ctrl-C may signal (Sweep._stop_runs); in
+        # their main threads, a signal only asks the run in flight to stop (on every
+        # worker, those that replace a dead one too)
+        client.pysph_f_local = True
+        client.register_plugin(_ListenForStops())
         yield client, per_run
     finally:
         with contextlib.suppress(Exception):
             client.close()
         with contextlib.suppress(Exception):
             cluster.close()
+
+
+class _ListenForStops(WorkerPlugin):
+    """On a LocalCluster's worker, in its main thread: SIGINT and SIGTERM stop the run in
+    flight (pysph_f.solver.stop_signals_in_any_thread), not the worker."""
+
+    name = "pysph-f-listen-for-stops"
+
+    def setup(self, worker) -> None:
+        from .solver import stop_signals_in_any_thread
+
+        stop_signals_in_any_thread()
 
 
 def _cpus() -> int:

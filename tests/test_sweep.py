@@ -71,6 +71,18 @@ def test_bad_sweeps_are_one_line_before_anything_runs(arguments, message, tmp_pa
     assert not out.exists()
 
 
+def test_progress_line():
+    import io
+
+    from pysph_f.progress import SweepProgress
+
+    progress = SweepProgress("sweep", 10, stream=io.StringIO())
+    progress.start(finished_before=2)
+    assert progress.line(done=2, running=2, failed=0).endswith("ETA ?")  # no rate yet
+    line = progress.line(done=5, running=2, failed=1)
+    assert "sweep: 5 of 10 done, 2 running, 1 failed |" in line and "ETA 0:00:00" in line
+
+
 def test_dam_break_key_results():
     scene = DamBreak(resolution=20)
     t_star = np.linspace(0.0, 4.0, 801)
@@ -152,3 +164,78 @@ def test_another_sweep_is_refused_in_the_folder(swept, capsys):
             "--set", "scene.resolution=30", "--set", "scene.settle_periods=0"]
     assert cli.main(argv) == cli.EXIT_BAD_CASE
     assert "holds a sweep of another case or other --set keys" in capsys.readouterr().err
+
+
+# --- faults of a sweep run from the command line, as a user would -----------------------
+
+LONGER = ["--set", "scene.resolution=27", "--set", "scene.settle_periods=0",
+          "--set", "run.t_end=2.0", "--quiet"]
+
+
+def _start_sweep(out):
+    """``pysph-f sweep`` of 2 points of 2 s in a session of its own (a terminal's
+    process group), and once both runs are under way (each has its first checkpoint):
+    the process and its 2 worker processes."""
+    import os
+    import subprocess
+    import sys
+    import time
+
+    import psutil
+
+    env = dict(os.environ, OMP_NUM_THREADS="1", MPLBACKEND="Agg")
+    process = subprocess.Popen(
+        [sys.executable, "-m", "pysph_f", "sweep", "sloshing", "--vary",
+         "scene.period_ratio=0.9,1.1", *LONGER, "--out", str(out)], env=env,
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        states = [point_state(path) for path in out.glob("period_ratio=*")]
+        if states.count("resume") == 2:
+            break
+        assert process.poll() is None, process.communicate()
+        time.sleep(0.05)
+    workers = [child for child in psutil.Process(process.pid).children()
+               if "spawn_main" in " ".join(child.cmdline())
+               and "resource_tracker" not in " ".join(child.cmdline())]
+    assert len(workers) == 2
+    return process, workers
+
+
+def _summaries(out):
+    return {path.name: json.loads((path / "summary.json").read_text())
+            for path in sorted(out.glob("period_ratio=*"))}
+
+
+def test_ctrl_c_checkpoints_the_runs_in_flight_and_the_same_command_continues(tmp_path):
+    import os
+    import signal
+
+    out = tmp_path / "stopped"
+    process, _ = _start_sweep(out)
+    os.killpg(process.pid, signal.SIGINT)  # Ctrl-C: the whole process group
+    _, error = process.communicate(timeout=60)
+    assert process.returncode == cli.EXIT_INTERRUPTED, error
+    assert "interrupted, 0 of 2 points finished" in error and "Traceback" not in error
+    stopped = _summaries(out)
+    assert [summary["status"] for summary in stopped.values()] == ["interrupted"] * 2
+    assert all(0 <= summary["t"] < 2.0 for summary in stopped.values())
+    assert [row["status"] for row in read_table(out)] == ["interrupted"] * 2
+
+    argv = ["sweep", "sloshing", "--vary", "scene.period_ratio=0.9,1.1", *LONGER,
+            "--out", str(out)]
+    assert cli.main(argv) == cli.EXIT_OK
+    for summary in _summaries(out).values():
+        assert summary["status"] == "ok" and summary["restarts"] == 1
+
+
+def test_a_killed_worker_costs_only_its_run_which_continues(tmp_path):
+    out = tmp_path / "killed"
+    process, workers = _start_sweep(out)
+    workers[0].kill()  # kill -9
+    _, error = process.communicate(timeout=120)
+    assert process.returncode == cli.EXIT_OK, error
+    summaries = _summaries(out)
+    assert [summary["status"] for summary in summaries.values()] == ["ok"] * 2
+    # the killed worker's run continued from its checkpoint, the other ran through
+    assert sorted(summary["restarts"] for summary in summaries.values()) == [0, 1]
