@@ -124,6 +124,7 @@ def test_every_point_is_a_run_and_a_row(swept):
         assert row["eta_left_max_m"] == pytest.approx(probes["eta_left"]["max"] - 0.35)
         assert row["force_x_max_N/m"] == pytest.approx(max(probes["force_x"]["max"],
                                                            -probes["force_x"]["min"]))
+        assert row["eta_last_2T_max_m"] <= max(row["eta_left_max_m"], row["eta_right_max_m"])
         assert row["p_wall_max_Pa"] == pytest.approx(max(
             v["max"] for k, v in probes.items() if k.startswith("p_")))
     table = read_table(sweep.out)

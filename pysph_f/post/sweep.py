@@ -2,8 +2,9 @@
 its sweep.csv and, for the references, its points' resolved case files.
 
     figures/response.png   sloshing: the largest wall elevation over L against T/T1, one
-                           line per filling h/L, with linear theory's steady amplitude at
-                           the same probes (dashed) and the lid (dotted) beside it
+                           line per filling h/L, over the whole run and over its last two
+                           forcing periods, with linear theory's steady amplitude at the
+                           same probes (dashed) and the lid (dotted) beside it
     figures/RESULT.png     any other scene: each key result against the first swept key,
                            one line per combination of the others
 
@@ -42,8 +43,8 @@ def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -
     groups: dict[float, list[dict]] = {}
     for row in rows:
         groups.setdefault(round(_number(row.get("h/L")), 6), []).append(row)
-    figure = ParticleFigure(7.5, 4.8)
-    ax = figure.subplots(1, 1)[0, 0]
+    figure = ParticleFigure(13.0, 4.8)
+    ax, ax_late = figure.subplots(1, 2, sharey=True)[0]
     colours = iter(["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown",
                     "tab:pink", "tab:olive", "tab:cyan"] * 8)
     failed, top = [], 0.0
@@ -62,6 +63,9 @@ def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -
                         for row in ok]) / breadth
         top = max(top, float(np.nanmax(eta)))
         ax.plot(ratio, eta, "o-", color=colour, lw=1.4, ms=4, label=f"SPH, h/L = {filling:g}")
+        late = np.array([_number(row.get("eta_last_2T_max_m")) for row in ok]) / breadth
+        ax_late.plot(ratio, late, "o-", color=colour, lw=1.4, ms=4,
+                     label=f"SPH, h/L = {filling:g}")
         scene = load_case(str(folder / ok[0]["point"] / "case.toml")).scene
         amplitude = scene.sway_amplitude / scene.breadth
         grid = np.linspace(min(ratio.min(), 0.8), max(ratio.max(), 1.2), 161)
@@ -69,21 +73,25 @@ def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -
         linear = np.array([max(dataclasses.replace(scene, period=None, period_ratio=float(r))
                                .linear_amplitudes().values()) for r in grid]) / scene.breadth
         below = grid < 1.0  # the two branches, not joined across the resonance
-        ax.plot(grid[below], linear[below], "--", color=colour, lw=0.9,
-                label=f"linear theory, h/L = {filling:g}")
-        ax.plot(grid[~below], linear[~below], "--", color=colour, lw=0.9)
-        ax.axhline((scene.tank_height - scene.depth) / scene.breadth, color=colour, ls=":",
-                   lw=0.8)
-    _mark_failed(ax, failed)
+        for axes in (ax, ax_late):
+            axes.plot(grid[below], linear[below], "--", color=colour, lw=0.9,
+                      label=f"linear theory, h/L = {filling:g}")
+            axes.plot(grid[~below], linear[~below], "--", color=colour, lw=0.9)
+            axes.axhline((scene.tank_height - scene.depth) / scene.breadth, color=colour,
+                         ls=":", lw=0.8)
+    for axes in (ax, ax_late):
+        _mark_failed(axes, failed)
+        axes.set_xlabel(r"$T / T_1$ (linear theory's first natural period)")
+        axes.grid(alpha=0.3)
     ax.set_ylim(0.0, 1.3 * top if top > 0 else 1.0)
-    ax.set_xlabel(r"$T / T_1$ (linear theory's first natural period)")
     ax.set_ylabel(r"largest wall elevation $\eta_{max} / L$")
-    ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    title = f"{record.get('case', 'sloshing')}: response over the sweep"
+    title = f"{record.get('case', 'sloshing')}: largest over the run"
     if amplitude is not None:
-        title += f", sway A/L = {amplitude:g}; dotted: the lid"
+        title += f" (sway A/L = {amplitude:g}); dotted: the lid"
     ax.set_title(title, fontsize=9)
+    ax_late.set_title("largest over the last two forcing periods; dashed: linear theory's "
+                      "steady amplitude", fontsize=9)
     return [figure.save(out / "response.png")]
 
 

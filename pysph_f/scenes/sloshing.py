@@ -553,17 +553,23 @@ class SloshingTank(Scene):
     def key_results(self, times, probes) -> dict:
         """The largest elevation above the still level at each wall probe [m], the
         largest pressure on the walls [Pa] (every pressure probe) and the largest
-        horizontal force on the tank, |F_x| [N/m]; each over the whole run, unfiltered."""
+        horizontal force on the tank, |F_x| [N/m]; each over the whole run, unfiltered.
+        And the largest wall elevation over the last two forcing periods [m]: nearer the
+        steady response, without the start-up's transient."""
         def largest(values):
             values = np.asarray(values, dtype=float)
             values = values[np.isfinite(values)]
             return float(values.max()) if values.size else math.nan
 
         pressures = [probes[name] for name in self.pressure_probe_positions()]
+        times = np.asarray(times, dtype=float)
+        late = times >= (times[-1] - 2.0 * self.forcing_period if times.size else 0.0)
         return {"eta_left_max_m": largest(probes["eta_left"]) - self.depth,
                 "eta_right_max_m": largest(probes["eta_right"]) - self.depth,
                 "p_wall_max_Pa": max((largest(p) for p in pressures), default=math.nan),
-                "force_x_max_N/m": largest(np.abs(probes["force_x"]))}
+                "force_x_max_N/m": largest(np.abs(probes["force_x"])),
+                "eta_last_2T_max_m": max(largest(np.asarray(probes[name])[late])
+                                         for name in ("eta_left", "eta_right")) - self.depth}
 
     def summary(self) -> dict:
         return {**super().summary(), "natural_period_T1": self.natural_period,
