@@ -4,15 +4,14 @@
 !>
 !> The contour is the half-breadth y = b(t, z), tabulated with its first two time
 !> derivatives on a grid of times and of fixed heights z_1 < ... < z_M (b = 0 where
-!> the plane holds no hull), and the keel's height z_keel(t). At time t each column is
-!> interpolated
-!> linearly in t, so that position, velocity and acceleration are continuous and the
-!> wall pressure, which takes the acceleration, carries no jump from the table. The
-!> contour is the polyline through (b(t, z_m), z_m) from the top level down to the
-!> keel, closed one level below it by a segment to just beyond the centre plane (a
-!> flat bottom and its mirror image); each vertex moves with the hull surface at its height, (b_t, 0), and
-!> accelerates with (b_tt, 0). Its normal (into the fluid) is recomputed from the
-!> polyline at each evaluation, not rotated.
+!> the plane holds no hull), and the keel's height z_keel(t). At time t each column
+!> is interpolated linearly in t, so that position, velocity and acceleration are
+!> continuous and the wall pressure, which takes the acceleration, carries no jump
+!> from the table. The contour is the polyline through (b(t, z_m), z_m) from the top
+!> level down to the keel, closed one level below it by a segment to just beyond the
+!> centre plane (a flat bottom and its mirror image); each vertex moves with the hull
+!> surface at its height, (b_t, 0), and accelerates with (b_tt, 0). Its normal (into
+!> the fluid) is recomputed from the polyline at each evaluation, not rotated.
 !>
 !> Body particles fill `layers` layers inside the contour, at depth (k - 1/2) dx
 !> (beyond the centre plane where the section is thinner: at the stem the section's
@@ -20,10 +19,10 @@
 !> (i - 1/2) dx from the top. A vertical side keeps its particles at their heights;
 !> as the section widens the contour lengthens at its end beyond the centre plane,
 !> where no fluid is, and the new slots come into use there, a particle created for
-!> each; where it narrows, particles are retired there. Below the keel the centre plane is a fixed wall. Particles are
-!> created and retired only at the start of a step (`creating`), so that a failed
-!> step, which restores the state of that start, finds the set it started with. A
-!> particle keeps its slot in x_ref (i) and y_ref (k).
+!> each; where it narrows, particles are retired there. Below the keel the centre
+!> plane is a fixed wall. Particles are created and retired only at the start of a
+!> step (`creating`), so that a failed step, which restores the state of that start,
+!> finds the set it started with. A particle keeps its slot in x_ref (i) and y_ref (k).
 module sph_section
     use sph_kinds, only: wp
     use sph_codes, only: KIND_BODY, STATUS_OK, STATUS_CAPACITY_EXCEEDED
