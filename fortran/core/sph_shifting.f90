@@ -202,7 +202,8 @@ contains
                     r2 = ddx * ddx + ddy * ddy
                     if (r2 >= support2 .or. j == i) cycle
                     r = sqrt(r2)
-                    f = kernel_gradient_factor(scheme%kernel, r, h) * lattice_volume(state, scheme, j)
+                    f = kernel_gradient_factor(scheme%kernel, r, h) &
+                        * lattice_volume(state, scheme, j)
                     weight = 1.0_wp + SHIFT_R * (kernel_value(scheme%kernel, r, h) / w_dx)**SHIFT_N
                     move_x = move_x + weight * f * ddx
                     move_y = move_y + weight * f * ddy

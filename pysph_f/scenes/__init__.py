@@ -7,4 +7,5 @@ from .rotating_patch import RotatingPatch
 from .ship_section import ShipSection
 from .sloshing import SloshingTank
 
-__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "RotatingPatch", "Scene", "ShipSection", "SloshingTank"]
+__all__ = ["DamBreak", "HydrostaticTank", "MartinMoyce", "RotatingPatch", "Scene", "ShipSection",
+           "SloshingTank"]
