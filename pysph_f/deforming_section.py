@@ -132,12 +132,3 @@ class DeformingSection(Motion):
 
     def is_moving(self) -> bool:
         return True
-
-    def half_breadth(self, t, z):
-        """b(t, z) as the core interpolates it (linear in t and, here, in z)."""
-        times = np.asarray(self.times, float)
-        t = float(np.clip(t, times[0], times[-1]))
-        k = min(int(np.searchsorted(times, t, side="right")) - 1, len(times) - 2)
-        f = (t - times[k]) / (times[k + 1] - times[k])
-        column = (1 - f) * np.asarray(self.b)[k] + f * np.asarray(self.b)[k + 1]
-        return np.interp(z, self.levels, column)

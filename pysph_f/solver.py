@@ -194,7 +194,6 @@ class Solver:
         if t_end < self.t:
             raise ValueError(f"t_end = {t_end} is before the current time {self.t}")
         ps = self.particles
-        scheme = self.scheme
         n_probes = len(self.series.probes)
         if n_probes:
             capacity = int(math.ceil((t_end - self.t) / self.probe_interval)) + 2
