@@ -92,7 +92,8 @@ class Probe:
 
     @classmethod
     def body_pressure(cls, name: str, x: float, y: float) -> "Probe":
-        """Fluid pressure at the body-frame point (x, y), moving with the body [Pa]."""
+        """Fluid pressure at the body-frame point (x, y), moving with the body [Pa]; on
+        a deforming section, x out from the contour at the height y."""
         return cls(name, BODY_PRESSURE, x, y, 0.0, "Pa")
 
     @classmethod

@@ -584,6 +584,20 @@ def _check_count(option: str, value, most: int | None) -> None:
         raise CaseError(option, f"must be a whole number from 1{limit}, got {_shown(value)}")
 
 
+def _import_in_turn(client) -> None:
+    """Import pysph_f on the workers one after another. In an editable install every
+    first import runs the build (ninja) in the one build folder; where it has work to
+    do (a source or the git state changed since the last import), builds started at
+    once by several workers there can fail ("rebuilding the editable package failed":
+    seen once, in the Ctrl-C test, while the tree was being edited)."""
+    for address in client.scheduler_info()["workers"]:
+        client.run(_import_package, workers=[address])
+
+
+def _import_package() -> None:
+    import pysph_f  # noqa: F401  (the import is the point)
+
+
 @contextlib.contextmanager
 def _cluster(scheduler: str | None, workers: int | None, threads: int | None, points: int):
     """(client, threads per run: a count, or host -> count) on a LocalCluster sized to
@@ -611,6 +625,7 @@ def _cluster(scheduler: str | None, workers: int | None, threads: int | None, po
                                            silence_logs=logging.CRITICAL)
     client = distributed.Client(cluster)
     try:
+        _import_in_turn(client)
         # worker processes of our own, which Ctrl-C may signal (Sweep._stop_runs); in
         # their main threads, a signal only asks the run in flight to stop (on every
         # worker, those that replace a dead one too)

@@ -104,21 +104,33 @@ def test_the_section_grows_by_creating_particles():
 
 
 def profiles(scene: ShipSection, outputs: int = 8):
-    """zeta(y) beside the hull at each output, and the plate's position."""
-    _, states = run_with_outputs(scene, outputs)
+    """zeta(y) beside the hull at each output with the plate's position, and the hull
+    pressure probes' series."""
+    solver, states = run_with_outputs(scene, outputs)
     result = []
     for t, particles in states:
         y, zeta = scene.surface_profile(particles)
         side = scene.speed * t * math.tan(math.radians(scene.half_angle))
         result.append((t, y, zeta, side))
-    return result
+    hull = {name: solver.series[name] for name in solver.series.names
+            if name.startswith("p_hull")}
+    return result, hull
+
+
+def pressure_noise(series: np.ndarray, window: int = 9) -> float:
+    """Standard deviation of a probe series about its running mean over `window`
+    samples (the ends left out)."""
+    smooth = np.convolve(series, np.ones(window) / window, mode="same")
+    return float(np.std((series - smooth)[window:-window]))
 
 
 def compare_with_rigid_plate(resolution: int):
     """Largest profile difference (in dx) and crest-height difference (relative) at
-    each output, over the columns more than 2 dx beside the plate."""
-    deforming = profiles(wedge("deforming", resolution))
-    rigid = profiles(wedge("rigid_plate", resolution))
+    each output, over the columns more than 2 dx beside the plate; and per hull probe,
+    the pressure noise of the deforming run over the rigid one's and the ratio of their
+    mean pressures."""
+    deforming, hull_deforming = profiles(wedge("deforming", resolution))
+    rigid, hull_rigid = profiles(wedge("rigid_plate", resolution))
     dx = wedge("deforming", resolution).dx
     rows = []
     for (t, y, z_deforming, side), (_, _, z_rigid, _) in zip(deforming, rigid):
@@ -127,24 +139,37 @@ def compare_with_rigid_plate(resolution: int):
                      float(np.max(z_deforming[wet]) / np.max(z_rigid[wet]) - 1.0)))
         print(f"t = {t:.4f} s: profiles within {rows[-1][1]:.2f} dx, crest "
               f"{100 * rows[-1][2]:+.2f} %")
-    return rows
+    pressures = {}
+    for name in hull_deforming:
+        noise = pressure_noise(hull_deforming[name]) / pressure_noise(hull_rigid[name])
+        mean = float(np.mean(hull_deforming[name]) / np.mean(hull_rigid[name]))
+        pressures[name] = (noise, mean)
+        print(f"{name}: pressure noise {noise:.2f} of the rigid plate's, mean {mean:.4f} of it")
+    return rows, pressures
 
 
 def test_wedge_as_deforming_section_and_as_rigid_plate():
-    """Reference: the rigid-plate run. At T/dx = 10 the profiles agree within one
-    particle spacing at every output (the issue's criterion); the crest's 2 % is held
-    at T/dx = 20 (the slow test below)."""
-    rows = compare_with_rigid_plate(10)
+    """Reference: the rigid-plate run, which creates and retires nothing. At T/dx = 10
+    the profiles agree within one particle spacing at every output (the issue's
+    criterion; measured 0.45 dx at most), and the hull pressure at a quarter, half and
+    three quarters of the draft (Shepard over the fluid on the contour) is no noisier
+    than the plate's by more than 30 % (measured 1.14 to 1.17x): created and retired
+    particles put no shock into it. The crest's 2 % is held at T/dx = 20 (slow test)."""
+    rows, pressures = compare_with_rigid_plate(10)
     assert all(difference < 1.0 for _, difference, _ in rows)
+    assert all(noise < 1.3 for noise, _ in pressures.values())
 
 
 @pytest.mark.slow
 def test_wedge_crest_as_deforming_section_and_as_rigid_plate():
     """Reference: the rigid-plate run, T/dx = 20 (about 2 minutes): profiles within one
-    spacing and the crest height within 2 % at every output (the issue's criteria)."""
-    rows = compare_with_rigid_plate(20)
+    spacing and the crest height within 2 % at every output (the issue's criteria);
+    hull pressure noise within 1.3x of the plate's (measured 1.14 to 1.23x) and its
+    mean within 2 % (measured 0.1 to 0.6 %)."""
+    rows, pressures = compare_with_rigid_plate(20)
     assert all(difference < 1.0 for _, difference, _ in rows)
     assert all(abs(crest) < 0.02 for _, _, crest in rows)
+    assert all(noise < 1.3 and abs(mean - 1) < 0.02 for noise, mean in pressures.values())
 
 
 def test_built_in_wedge_case_end_to_end(tmp_path):

@@ -48,7 +48,7 @@ module sph_codes
     integer(ip), parameter :: PROBE_POTENTIAL_ENERGY = 6  ! -sum m g . x
     integer(ip), parameter :: PROBE_ELASTIC_ENERGY = 7    ! sum m e(rho), Tait
     ! in the body frame: (x, y) and the band are body-frame coordinates
-    integer(ip), parameter :: PROBE_BODY_PRESSURE = 8     ! at the body point (x, y)
+    integer(ip), parameter :: PROBE_BODY_PRESSURE = 8     ! at a body point (body_point_at)
     ! along body-frame up from (x, y); param: the length of the line
     integer(ip), parameter :: PROBE_BODY_ELEVATION = 9
     ! max body-frame y of fluid with body-frame x in [x, x + param]

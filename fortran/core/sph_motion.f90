@@ -17,7 +17,8 @@ module sph_motion
         MOTION_PARAM_SECTION_SPACING, MOTION_PARAM_SECTION_MASS, MOTION_PARAM_SECTION_DENSITY, &
         STATUS_OK
     use sph_particles, only: particle_state_t
-    use sph_section, only: section_t, set_section, section_is_valid, place_section, claim_slots
+    use sph_section, only: section_t, set_section, section_is_valid, place_section, claim_slots, &
+        section_half_breadth
     implicit none
     private
 
@@ -25,7 +26,7 @@ module sph_motion
     public :: RAMP_SMOOTHSTEP, RAMP_HALF_COSINE
     public :: evaluate_motion, move_bodies, motion_is_valid, prepare_motion, set_motion
     public :: claim_body_slots
-    public :: body_to_world, world_to_body, body_direction
+    public :: body_to_world, world_to_body, body_direction, body_point_at
 
     real(wp), parameter :: pi = 3.141592653589793238462643383279502884_wp
 
@@ -281,6 +282,20 @@ contains
         real(wp) :: world(2)
         world = [cos(q(3)) * d(1) - sin(q(3)) * d(2), sin(q(3)) * d(1) + cos(q(3)) * d(2)]
     end function body_direction
+
+    !> A point fixed on the body at time t, its world position: for a rigid law the
+    !> body-frame point ref; for a deforming section, ref(1) out from the contour at
+    !> the height ref(2) (the hull's point at that height, as the plane sees it).
+    pure function body_point_at(motion, t, q, ref) result(world)
+        type(motion_t), intent(in) :: motion
+        real(wp), intent(in) :: t, q(3), ref(2)
+        real(wp) :: world(2)
+        if (motion%law == MOTION_DEFORMING_SECTION) then
+            world = [section_half_breadth(motion%section, t, ref(2)) + ref(1), ref(2)]
+        else
+            world = body_to_world(motion, q, ref)
+        end if
+    end function body_point_at
 
     !> Place every body particle at time t: x = pivot + X + R(theta) (x_ref - pivot),
     !> with the rigid-body velocity and acceleration at that point; or on a deforming

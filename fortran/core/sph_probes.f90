@@ -17,7 +17,7 @@ module sph_probes
     use sph_cell_list, only: cell_list_t, neighbour_segments, cell_of_point, MAX_SEGMENTS
     use sph_eos, only: tait_elastic_energy
     use sph_motion, only: motion_t, evaluate_motion, body_to_world, world_to_body, &
-                          body_direction
+                          body_direction, body_point_at
     use sph_loads, only: fluid_load
     implicit none
     private
@@ -99,7 +99,7 @@ contains
             case (PROBE_KINETIC_ENERGY, PROBE_POTENTIAL_ENERGY, PROBE_ELASTIC_ENERGY)
                 probe_value = fluid_energy(probes%kind(k))
             case (PROBE_BODY_PRESSURE)
-                position = body_to_world(motion, q, [probes%x(k), probes%y(k)])
+                position = body_point_at(motion, t, q, [probes%x(k), probes%y(k)])
                 probe_value = shepard_pressure(state, cells, scheme, position(1), position(2))
             case (PROBE_BODY_ELEVATION)
                 probe_value = surface_on_line(state, cells, scheme, &

@@ -31,6 +31,7 @@ module sph_section
     private
 
     public :: section_t, set_section, section_is_valid, place_section, claim_slots
+    public :: section_half_breadth
 
     type :: section_t
         integer :: n_times = 0, n_levels = 0, n_layers = 0, n_slots = 0
@@ -288,6 +289,35 @@ contains
             max_speed = max(max_speed, abs(v))
         end subroutine put
     end subroutine place_section
+
+    !> b(t, z) as the contour takes it: linear in t (clamped to the table) and in z
+    !> (0 below the lowest level, the top level's above it).
+    pure real(wp) function section_half_breadth(section, t, z) result(b)
+        type(section_t), intent(in) :: section
+        real(wp), intent(in) :: t, z
+        integer :: k, m, nt, nz
+        real(wp) :: f, g, lower, upper
+        nt = section%n_times
+        nz = section%n_levels
+        k = 1
+        do while (k < nt - 1 .and. section%times(k + 1) < t)
+            k = k + 1
+        end do
+        f = min(max((t - section%times(k)) / (section%times(k + 1) - section%times(k)), &
+                    0.0_wp), 1.0_wp)
+        if (z <= section%levels(1)) then
+            b = 0.0_wp
+            return
+        end if
+        m = 1
+        do while (m < nz - 1 .and. section%levels(m + 1) < z)
+            m = m + 1
+        end do
+        g = min((z - section%levels(m)) / (section%levels(m + 1) - section%levels(m)), 1.0_wp)
+        lower = (1.0_wp - f) * section%b(m, k) + f * section%b(m, k + 1)
+        upper = (1.0_wp - f) * section%b(m + 1, k) + f * section%b(m + 1, k + 1)
+        b = (1.0_wp - g) * lower + g * upper
+    end function section_half_breadth
 
     !> Mark the slots the body particles of a state given to the core hold (from the
     !> last call, or a restart); valid: every slot exists and is held once.

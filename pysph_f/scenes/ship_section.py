@@ -245,8 +245,16 @@ class ShipSection(Scene):
                           -self.depth - pad),
                       hi=(self.half_width + pad, top))
 
+    #: the hull pressure probes, at these fractions of the draft below the waterline
+    HULL_PROBE_DEPTHS: ClassVar[tuple[float, ...]] = (0.25, 0.5, 0.75)
+
     def probes(self) -> list[Probe]:
-        return [*Probe.energies()]
+        """The fluid pressure on the hull's side (on the contour, at a quarter, half and
+        three quarters of the draft), and the energies."""
+        return [*(Probe.body_pressure(f"p_hull_{round(100 * depth)}", 0.0,
+                                      -depth * self.hull_shape.draft)
+                  for depth in self.HULL_PROBE_DEPTHS),
+                *Probe.energies()]
 
     def summary(self) -> dict:
         return {**super().summary(), "speed": self.speed, "lpp": self.hull_shape.lpp,
