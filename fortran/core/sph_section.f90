@@ -107,6 +107,21 @@ contains
         section_is_valid = .true.
     end function section_is_valid
 
+    !> The table's times k and k + 1 around t and the weight f of the later one,
+    !> clamped to the table's span (before it the first section, after it the last).
+    pure subroutine table_interval(section, t, k, f)
+        type(section_t), intent(in) :: section
+        real(wp), intent(in) :: t
+        integer, intent(out) :: k
+        real(wp), intent(out) :: f
+        k = 1
+        do while (k < section%n_times - 1 .and. section%times(k + 1) < t)
+            k = k + 1
+        end do
+        f = min(max((t - section%times(k)) / (section%times(k + 1) - section%times(k)), &
+                    0.0_wp), 1.0_wp)
+    end subroutine table_interval
+
     !> The contour at time t (clamped to the table's span: before it the first
     !> section, at rest; after it the last).
     subroutine evaluate_contour(section, t)
@@ -116,19 +131,7 @@ contains
         real(wp) :: f, ty, tz, length, ny, nz_, keel
         nt = section%n_times
         nz = section%n_levels
-        if (t <= section%times(1)) then
-            k = 1
-            f = 0.0_wp
-        else if (t >= section%times(nt)) then
-            k = nt - 1
-            f = 1.0_wp
-        else
-            k = 1
-            do while (section%times(k + 1) < t)
-                k = k + 1
-            end do
-            f = (t - section%times(k)) / (section%times(k + 1) - section%times(k))
-        end if
+        call table_interval(section, t, k, f)
         ! vertex 1 is the top level; the last, the first level below the keel, on the
         ! centre plane
         keel = (1.0_wp - f) * section%keel(k) + f * section%keel(k + 1)
@@ -295,16 +298,10 @@ contains
     pure real(wp) function section_half_breadth(section, t, z) result(b)
         type(section_t), intent(in) :: section
         real(wp), intent(in) :: t, z
-        integer :: k, m, nt, nz
+        integer :: k, m, nz
         real(wp) :: f, g, lower, upper
-        nt = section%n_times
         nz = section%n_levels
-        k = 1
-        do while (k < nt - 1 .and. section%times(k + 1) < t)
-            k = k + 1
-        end do
-        f = min(max((t - section%times(k)) / (section%times(k + 1) - section%times(k)), &
-                    0.0_wp), 1.0_wp)
+        call table_interval(section, t, k, f)
         if (z <= section%levels(1)) then
             b = 0.0_wp
             return
