@@ -25,6 +25,7 @@ from pysph_f.deforming_section import DeformingSection
 from pysph_f.hulls import WedgeBow, WigleyHull
 from pysph_f.particles import BODY
 from pysph_f.scenes.ship_section import ShipSection
+from pysph_f.stress import pressure_noise
 
 
 @pytest.fixture(autouse=True)
@@ -112,16 +113,16 @@ def profiles(scene: ShipSection, outputs: int = 8):
         y, zeta = scene.surface_profile(particles)
         side = scene.speed * t * math.tan(math.radians(scene.half_angle))
         result.append((t, y, zeta, side))
-    hull = {name: solver.series[name] for name in solver.series.names
+    hull = {name: (solver.series.times, solver.series[name]) for name in solver.series.names
             if name.startswith("p_hull")}
     return result, hull
 
 
-def pressure_noise(series: np.ndarray, window: int = 9) -> float:
-    """Standard deviation of a probe series about its running mean over `window`
-    samples (the ends left out)."""
-    smooth = np.convolve(series, np.ones(window) / window, mode="same")
-    return float(np.std((series - smooth)[window:-window]))
+def hull_noise(times: np.ndarray, series: np.ndarray, samples: int = 9) -> float:
+    """The stress suite's pressure noise (the signal's standard deviation about its
+    running mean) over `samples` probe intervals, the run's ends left out."""
+    window = samples * (times[1] - times[0])
+    return pressure_noise(times, series, window, span=(times[samples], times[-samples - 1]))
 
 
 def compare_with_rigid_plate(resolution: int):
@@ -141,8 +142,8 @@ def compare_with_rigid_plate(resolution: int):
               f"{100 * rows[-1][2]:+.2f} %")
     pressures = {}
     for name in hull_deforming:
-        noise = pressure_noise(hull_deforming[name]) / pressure_noise(hull_rigid[name])
-        mean = float(np.mean(hull_deforming[name]) / np.mean(hull_rigid[name]))
+        noise = hull_noise(*hull_deforming[name]) / hull_noise(*hull_rigid[name])
+        mean = float(np.mean(hull_deforming[name][1]) / np.mean(hull_rigid[name][1]))
         pressures[name] = (noise, mean)
         print(f"{name}: pressure noise {noise:.2f} of the rigid plate's, mean {mean:.4f} of it")
     return rows, pressures
@@ -153,7 +154,7 @@ def test_wedge_as_deforming_section_and_as_rigid_plate():
     the profiles agree within one particle spacing at every output (the issue's
     criterion; measured 0.45 dx at most), and the hull pressure at a quarter, half and
     three quarters of the draft (Shepard over the fluid on the contour) is no noisier
-    than the plate's by more than 30 % (measured 1.14 to 1.17x): created and retired
+    than the plate's by more than 30 % (measured 1.13 to 1.15x): created and retired
     particles put no shock into it. The crest's 2 % is held at T/dx = 20 (slow test)."""
     rows, pressures = compare_with_rigid_plate(10)
     assert all(difference < 1.0 for _, difference, _ in rows)
