@@ -47,6 +47,7 @@ core_sources = templated_sources + files(
   'fortran/core/sph_loads.f90',
   'fortran/core/sph_density_filter.f90',
   'fortran/core/sph_probes.f90',
+  'fortran/core/sph_free_surface.f90',
   'fortran/core/sph_shifting.f90',
   'fortran/core/sph_integrator.f90',
   'fortran/core/sph_facade.f90',

@@ -20,6 +20,9 @@ construction; the table measures what switching each on costs.
 - re-initialisation: Shepard or MLS every 30 steps;
 - particle shifting: delta-plus (Sun et al. 2017) with its free-surface detection, two
   extra pair passes per step;
+- tensile-instability control (Sun et al. 2018): the same free-surface detection, two
+  extra neighbour passes per step (the still tank has no tension, so only the cost is
+  seen);
 - moving boundaries: the tank walls as a body with a prescribed (zero-amplitude
   harmonic) motion, moved and given their velocity at every sub-step (off: fixed
   walls, which the integrator never touches);
@@ -65,6 +68,7 @@ VARIANTS = {
     "reinit shepard /30": dict(scheme=dict(reinit="shepard")),
     "reinit mls /30": dict(scheme=dict(reinit="mls")),
     "particle shifting (delta-plus)": dict(scheme=dict(shifting="delta_plus")),
+    "tensile control (Sun 2018)": dict(scheme=dict(tensile_control="sun2018")),
     "moving boundaries": dict(moving=True),
     "probes": dict(probes=True),
     "all on (default + shepard, moving, probes)":

@@ -24,6 +24,7 @@ DIFFUSION_FORMS = {"off": _codes.DIFFUSION_OFF, "molteni": _codes.DIFFUSION_MOLT
 REINIT_FORMS = {"off": _codes.REINIT_OFF, "shepard": _codes.REINIT_SHEPARD,
                 "mls": _codes.REINIT_MLS}
 SHIFTING_FORMS = {"off": _codes.SHIFTING_OFF, "delta_plus": _codes.SHIFTING_DELTA_PLUS}
+TENSILE_CONTROLS = {"off": _codes.TENSILE_CONTROL_OFF, "sun2018": _codes.TENSILE_CONTROL_SUN2018}
 WALL_CONDITIONS = {"free_slip": _codes.WALLS_FREE_SLIP, "no_slip": _codes.WALLS_NO_SLIP}
 VISCOUS_FORMS = {"monaghan_cleary": _codes.VISCOUS_MONAGHAN_CLEARY,
                  "morris": _codes.VISCOUS_MORRIS}
@@ -53,6 +54,12 @@ class Scheme:
                   2017; scaled by the fastest particle's speed, along the free surface
                   and the walls near them); keeps the lattice ordered where the pressure
                   is negative (the rotating square of the stress suite)
+    tensile_control  the pressure gradient under tension: off (p_j + p_i throughout) or
+                  sun2018 (Sun et al. 2018: p_j - p_i where p_i < 0 and no particle
+                  within the kernel's support lies on the free surface), which does not
+                  pull particles into pairs where the water is in tension; it gives up
+                  the exact conservation of momentum there, and costs two neighbour
+                  passes a step (finding the free surface)
     viscosity     kinematic viscosity nu [m^2/s] of the laminar viscous term, 0 = off
                   (the inviscid Euler equations); when on, the time step also keeps
                   dt <= 0.125 h^2 / (3 nu) (Monaghan-Cleary) or 0.125 h^2 / nu (Morris)
@@ -80,6 +87,7 @@ class Scheme:
     cfl: float = 0.25
     force_cfl: float = 0.25
     shifting: str = "off"
+    tensile_control: str = "off"
     viscosity: float = 0.0
     walls: str = "free_slip"
     viscous_form: str = "monaghan_cleary"
@@ -114,6 +122,7 @@ class Scheme:
         choice("diffusion", DIFFUSION_FORMS)
         choice("reinit", REINIT_FORMS)
         choice("shifting", SHIFTING_FORMS)
+        choice("tensile_control", TENSILE_CONTROLS)
         choice("walls", WALL_CONDITIONS)
         choice("viscous_form", VISCOUS_FORMS)
         number("h_ratio", 1.2, 3.0)

@@ -21,8 +21,8 @@ from .errors import STATUS_ERRORS, STATUS_STOP_REQUESTED, CaseError, StopRequest
 from .motion import Motion
 from .particles import BODY, INT_FIELDS, REAL_FIELDS, WALL, ParticleSet
 from .probes import LOAD_PROBE_KINDS, Probe, ProbeSeries
-from .scheme import (DIFFUSION_FORMS, KERNELS, REINIT_FORMS, SHIFTING_FORMS, VISCOUS_FORMS,
-                     WALL_CONDITIONS, Scheme)
+from .scheme import (DIFFUSION_FORMS, KERNELS, REINIT_FORMS, SHIFTING_FORMS, TENSILE_CONTROLS,
+                     VISCOUS_FORMS, WALL_CONDITIONS, Scheme)
 from .thread_policy import ThreadPolicy, available_cpus
 
 
@@ -330,6 +330,7 @@ class Solver:
                     "PERIODIC_X": int(self.domain.periodic[0]),
                     "PERIODIC_Y": int(self.domain.periodic[1]),
                     "SHIFTING": SHIFTING_FORMS[scheme.shifting],
+                    "TENSILE_CONTROL": TENSILE_CONTROLS[scheme.tensile_control],
                     "WALLS": WALL_CONDITIONS[scheme.walls],
                     "VISCOUS_FORM": VISCOUS_FORMS[scheme.viscous_form]}
         reals = {"H": self.h, "C0": self.c0, "RHO0": scheme.rho0, "GAMMA": scheme.gamma,

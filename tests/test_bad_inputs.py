@@ -240,7 +240,8 @@ SCHEME_KEYS = {"h_ratio": outside(1.2, 3.0), "c_factor": outside(3.0, 200.0),
                                                        "quintic_spline")),
                "diffusion": st.sampled_from(["", "none", "Antuono", "delta"]),
                "reinit": st.sampled_from(["", "on", "MLS"]),
-               "viscous_form": st.sampled_from(["", "laplacian", "Morris", "monaghan-cleary"])}
+               "viscous_form": st.sampled_from(["", "laplacian", "Morris", "monaghan-cleary"]),
+               "tensile_control": st.sampled_from(["", "on", "Sun2018", "sun", "tic"])}
 RUN_KEYS = {"run.t_end": outside(0.0, math.inf, positive=True),
             "run.probe_interval": outside(0.0, math.inf, positive=True),
             "output.interval": outside(0.0, math.inf, positive=True),
@@ -254,7 +255,7 @@ def test_scheme_run_and_output_numbers_are_checked(data, capsys, tmp_path):
         key = data.draw(st.sampled_from(sorted(SCHEME_KEYS)))
         value = data.draw(st.one_of(SCHEME_KEYS[key], NOT_A_NUMBER.filter(
             lambda v: v not in ("wendland_c2", "cubic_spline", "quintic_spline", "off",
-                                "molteni", "antuono", "shepard", "mls"))))
+                                "molteni", "antuono", "shepard", "mls", "sun2018"))))
         with pytest.raises(CaseError) as error:
             Scheme(**{key: value})
         assert error.value.parameter == key

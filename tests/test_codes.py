@@ -13,7 +13,7 @@ from pysph_f.errors import STATUS_ERRORS, STATUS_STOP_REQUESTED
 from pysph_f.particles import INT_FIELDS, KIND_NAMES, REAL_FIELDS
 from pysph_f.scenes import HydrostaticTank
 from pysph_f.scheme import (DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS, SHIFTING_FORMS,
-                            VISCOUS_FORMS, WALL_CONDITIONS)
+                            TENSILE_CONTROLS, VISCOUS_FORMS, WALL_CONDITIONS)
 
 
 def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
@@ -26,6 +26,7 @@ def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:
     ("DIFFUSION_", (), set(DIFFUSION_FORMS.values())),
     ("REINIT_", (), set(REINIT_FORMS.values())),
     ("SHIFTING_", (), set(SHIFTING_FORMS.values())),
+    ("TENSILE_CONTROL_", (), set(TENSILE_CONTROLS.values())),
     ("WALLS_", (), set(WALL_CONDITIONS.values())),
     ("VISCOUS_", (), set(VISCOUS_FORMS.values())),
     ("KIND_", ("KIND_RETIRED",), set(KIND_NAMES)),
@@ -195,6 +196,8 @@ BAD = (
     + [(f"diffusion {v}", _set_int_option("DIFFUSION", v)) for v in _beyond("DIFFUSION_")]
     + [(f"reinit {v}", _set_int_option("REINIT", v)) for v in _beyond("REINIT_")]
     + [(f"shifting {v}", _set_int_option("SHIFTING", v)) for v in _beyond("SHIFTING_")]
+    + [(f"tensile control {v}", _set_int_option("TENSILE_CONTROL", v))
+       for v in _beyond("TENSILE_CONTROL_")]
     + [(f"walls {v}", _set_int_option("WALLS", v)) for v in _beyond("WALLS_")]
     + [("reinit_every 0", _set_int_option("REINIT_EVERY", 0)),
        ("periodic_x 2", _set_int_option("PERIODIC_X", 2)),

@@ -27,6 +27,11 @@ module sph_codes
     integer(ip), parameter :: SHIFTING_OFF = 0
     integer(ip), parameter :: SHIFTING_DELTA_PLUS = 1    ! Sun et al. 2017
 
+    ! the pressure gradient's form under tension (sph_rates_loop.inc)
+    integer(ip), parameter :: TENSILE_CONTROL_OFF = 0
+    ! p_j - p_i in place of p_j + p_i where p_i < 0, away from the free surface
+    integer(ip), parameter :: TENSILE_CONTROL_SUN2018 = 1    ! Sun et al. 2018
+
     ! the velocity the wall's dummy particles show the viscous terms (Adami et al. 2012)
     integer(ip), parameter :: WALLS_FREE_SLIP = 0    ! the fluid's, its normal part reversed
     integer(ip), parameter :: WALLS_NO_SLIP = 1      ! 2 u_wall - u_extrapolated
@@ -140,7 +145,8 @@ module sph_codes
     integer(ip), parameter :: INT_OPTION_SHIFTING = 7
     integer(ip), parameter :: INT_OPTION_WALLS = 8
     integer(ip), parameter :: INT_OPTION_VISCOUS_FORM = 9
-    integer(ip), parameter :: INT_OPTION_COUNT = 9
+    integer(ip), parameter :: INT_OPTION_TENSILE_CONTROL = 10
+    integer(ip), parameter :: INT_OPTION_COUNT = 10
     ! the bodies: column b of body_codes(BODY_CODE_COUNT, bodies) and of
     ! motion_params(MOTION_PARAM_COUNT, bodies) is body b's law; its tables are the
     ! next BODY_CODE_TABLE_T entries of table_t and BODY_CODE_TABLE_Q of table_q

@@ -40,6 +40,8 @@ contains
             int_options(INT_OPTION_SHIFTING) > SHIFTING_DELTA_PLUS) return
         if (int_options(INT_OPTION_SHIFTING) /= SHIFTING_OFF .and. &
             .not. real_options(REAL_OPTION_DX) > 0) return
+        if (int_options(INT_OPTION_TENSILE_CONTROL) < TENSILE_CONTROL_OFF .or. &
+            int_options(INT_OPTION_TENSILE_CONTROL) > TENSILE_CONTROL_SUN2018) return
         if (int_options(INT_OPTION_WALLS) < WALLS_FREE_SLIP .or. &
             int_options(INT_OPTION_WALLS) > WALLS_NO_SLIP) return
         if (int_options(INT_OPTION_VISCOUS_FORM) < VISCOUS_MONAGHAN_CLEARY .or. &
@@ -97,6 +99,7 @@ contains
         scheme%walls = int_options(INT_OPTION_WALLS)
         scheme%viscous_form = int_options(INT_OPTION_VISCOUS_FORM)
         scheme%viscosity = real_options(REAL_OPTION_VISCOSITY)
+        scheme%tensile_control = int_options(INT_OPTION_TENSILE_CONTROL)
     end subroutine scheme_from_options
 
     !> Rows 1 .. n_active of the arrays are in use, and their length is the state's

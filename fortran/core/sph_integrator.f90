@@ -19,7 +19,8 @@ module sph_integrator
     use sph_loads, only: fluid_load
     use sph_stop_signal, only: stop_signal_noted
     use sph_shifting, only: shift_particles
-    use sph_codes, only: SHIFTING_OFF, VISCOUS_MORRIS
+    use sph_free_surface, only: mark_bulk
+    use sph_codes, only: SHIFTING_OFF, VISCOUS_MORRIS, TENSILE_CONTROL_OFF
     !$ use omp_lib, only: omp_get_wtime
     implicit none
     private
@@ -179,6 +180,10 @@ contains
                 exit
             end if
 
+            ! the free surface the tensile control stays off near, from the sorted
+            ! positions: it serves both evaluations of the step
+            if (scheme%tensile_control /= TENSILE_CONTROL_OFF) &
+                call mark_bulk(state, cells, scheme)
             ! the step's first evaluation; probes read its pressure and, for the loads
             ! on a body, its accelerations
             call compute_rates(state, cells, scheme, max_acceleration)

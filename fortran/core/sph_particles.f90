@@ -50,6 +50,10 @@ module sph_particles
         integer, allocatable :: fluid_before(:)
         ! the displacement of the particle shifting (sph_shifting)
         real(wp), allocatable :: shift_x(:), shift_y(:)
+        ! 1 for a fluid particle the tensile-instability control treats as inside the
+        ! fluid, 0 near the free surface: set after each sort when the control is on
+        ! (sph_free_surface, mark_bulk), so not carried by the permutation
+        integer, allocatable :: bulk(:)
         ! scratch for permutation
         real(wp), allocatable :: real_scratch(:)
         integer, allocatable :: int_scratch(:)
@@ -81,6 +85,8 @@ contains
         allocate (state%fluid_before(n + 1))
         allocate (state%real_scratch(n), state%int_scratch(n))
         allocate (state%shift_x(n), state%shift_y(n))
+        allocate (state%bulk(n))
+        state%bulk = 0
         state%ax = 0.0_wp
         state%ay = 0.0_wp
         state%grad_rho_x = 0.0_wp

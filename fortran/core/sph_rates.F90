@@ -11,7 +11,7 @@ module sph_rates
     use sph_particles, only: particle_state_t
     use sph_cell_list, only: cell_list_t, neighbour_segments, MAX_SEGMENTS
     use sph_eos, only: tait_pressure, tait_density
-    use sph_codes, only: WALLS_NO_SLIP, VISCOUS_MORRIS
+    use sph_codes, only: WALLS_NO_SLIP, VISCOUS_MORRIS, TENSILE_CONTROL_OFF
     implicit none
     private
 

@@ -35,6 +35,9 @@
 !              power of the boundary particles' pressure on the fluid's motion relative
 !              to them, beyond the power of the body (which counts only u_w): a physical
 !              wall does no such work, so this is the wall condition's own error.
+! The tensile-instability control (scheme%tensile_control, Sun et al. 2018) takes
+! p_j - p_i for a particle in tension inside the fluid (state%bulk, set each step); its
+! pairs are then not equal and opposite, and the energy budget does not close there.
 
 #if ENERGY
     subroutine RATES_NAME(state, cells, scheme, max_acceleration, dissipation)
@@ -57,20 +60,21 @@
         call pair_loop(state%n, state%n_fluid, state%fluid_index, state%x, state%y, &
                        state%u, state%v, state%rho, state%p, state%volume, &
                        state%u_viscous, state%v_viscous, state%u_slip, state%v_slip, &
-                       state%fluid_weight, &
+                       state%fluid_weight, state%bulk, &
                        state%grad_rho_x, state%grad_rho_y, state%du, state%dv, state%drho, &
                        max_acceleration, dissipation)
 
     contains
 
         subroutine pair_loop(n, n_fluid, fluid_index, x, y, u, v, rho, p, volume, &
-                             u_viscous, v_viscous, u_slip, v_slip, fluid_weight, &
+                             u_viscous, v_viscous, u_slip, v_slip, fluid_weight, bulk, &
                              grad_rho_x, grad_rho_y, du, dv, drho, max_acceleration, &
                              dissipation)
             integer, intent(in) :: n, n_fluid, fluid_index(n_fluid)
             real(wp), intent(in) :: x(n), y(n), u(n), v(n), rho(n), p(n), volume(n)
             real(wp), intent(in) :: u_viscous(n), v_viscous(n), u_slip(n), v_slip(n)
             real(wp), intent(in) :: fluid_weight(n)
+            integer, intent(in) :: bulk(n)
             real(wp), intent(in) :: grad_rho_x(n), grad_rho_y(n)
             real(wp), intent(inout) :: du(n), dv(n), drho(n)
             real(wp), intent(out) :: max_acceleration, dissipation(3)
@@ -79,6 +83,9 @@
             integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
             real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
             real(wp) :: h, h_inv, gradient_norm, support2, xi, yi, ui, vi, rhoi, p_i, sx, sy
+            ! p_i as the pressure gradient pairs it: -p_i under the tensile control
+            real(wp) :: p_own
+            logical :: tensile_control
             real(wp) :: dx, dy, r2, f, gx, gy, du_ij, dv_ij, p_ij, div_ij
             real(wp) :: sum_div, sum_px, sum_py, acc_x, acc_y
             real(wp) :: av_coeff, diff_coeff
@@ -119,6 +126,7 @@
 #elif WITH_VISCOSITY == 2
             laminar_coeff = scheme%viscosity
 #endif
+            tensile_control = scheme%tensile_control /= TENSILE_CONTROL_OFF
             max_acceleration = 0.0_wp
             viscous_rate = 0.0_wp
             diffusive_rate = 0.0_wp
@@ -129,6 +137,7 @@
             !$omp shared(n_fluid, fluid_index, x, y, u, v, rho, p, volume, u_viscous, u_slip) &
             !$omp shared(v_viscous, v_slip, fluid_weight, grad_rho_x, grad_rho_y, du, dv, drho) &
             !$omp shared(cells, scheme, h_inv, gradient_norm, support2, av_coeff, diff_coeff) &
+            !$omp shared(bulk, tensile_control) private(p_own) &
             !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y) &
             !$omp firstprivate(segments_cell) &
             !$omp private(xi, yi, ui, vi, rhoi, p_i, sx, sy, dx, dy, r2, f, gx, gy) &
@@ -167,6 +176,16 @@
                 vi = v(i)
                 rhoi = rho(i)
                 p_i = p(i)
+                ! Sun et al. (2018): under tension inside the fluid, p_j - p_i with every
+                ! neighbour, which does not pull particles into pairs; at the free
+                ! surface the missing neighbours would make it a force. The walls'
+                ! dummy particles take part too: kept at p_w + p_i, their pull on fluid
+                ! in tension is no longer balanced by the fluid's (measured: the 2D+t
+                ! plane's fluid was drawn through its walls)
+                p_own = p_i
+                if (tensile_control) then
+                    if (p_i < 0.0_wp .and. bulk(i) /= 0) p_own = -p_i
+                end if
                 sum_div = 0.0_wp
                 sum_px = 0.0_wp
                 sum_py = 0.0_wp
@@ -219,7 +238,7 @@
                         dv_ij = v(j) - vi
                         div_ij = du_ij * gx + dv_ij * gy
                         sum_div = sum_div + div_ij
-                        p_ij = p(j) + p_i
+                        p_ij = p(j) + p_own
                         sum_px = sum_px + p_ij * gx
                         sum_py = sum_py + p_ij * gy
 #if ENERGY

@@ -3,7 +3,7 @@
 module sph_scheme
     use sph_kinds, only: wp
     use sph_codes, only: KERNEL_WENDLAND_C2, SHIFTING_OFF, WALLS_FREE_SLIP, DIFFUSION_OFF, &
-        VISCOUS_MONAGHAN_CLEARY, &
+        TENSILE_CONTROL_OFF, VISCOUS_MONAGHAN_CLEARY, &
         DIFFUSION_MOLTENI, DIFFUSION_ANTUONO, REINIT_OFF, REINIT_SHEPARD, REINIT_MLS, &
         STATUS_OK, STATUS_NON_FINITE, &
         STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_INVALID_INPUT, STATUS_STOP_REQUESTED
@@ -36,6 +36,7 @@ module sph_scheme
         real(wp) :: viscosity = 0.0_wp             ! kinematic, laminar term, 0 = off
         integer :: walls = WALLS_FREE_SLIP         ! what the walls show the viscous terms
         integer :: viscous_form = VISCOUS_MONAGHAN_CLEARY  ! of the laminar term
+        integer :: tensile_control = TENSILE_CONTROL_OFF  ! of the pressure gradient
     end type scheme_t
 
 end module sph_scheme

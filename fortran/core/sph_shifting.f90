@@ -12,9 +12,7 @@
 !> are not corrected: the shift is O(dt U_max) a step.
 !>
 !> At a free surface the sum has no counterpart outside and would push particles out.
-!> The surface is found from the smallest eigenvalue lambda of
-!> B_i = sum_j (x_j - x_i) (x) grad_i W_ij V_j (Marrone et al. 2010; about 1 inside the
-!> fluid, 1/2 on a flat surface, near 0 for a lone particle). As in Sun et al. (their
+!> The surface is found from lambda (sph_free_surface). As in Sun et al. (their
 !> eq. 10): a particle within a kernel support of one below LAMBDA_BULK loses the part
 !> of its shift that points out of the fluid, along the renormalised colour gradient
 !> n_i = -B_i^-1 sum_j grad_i W_ij V_j; one below LAMBDA_SPLASH (drops, jets one
@@ -32,6 +30,7 @@ module sph_shifting
     use sph_scheme, only: scheme_t
     use sph_particles, only: particle_state_t, KIND_FLUID
     use sph_cell_list, only: cell_list_t, neighbour_segments, MAX_SEGMENTS
+    use sph_free_surface, only: surface_measure, lattice_volume, LAMBDA_BULK, LAMBDA_SPLASH
     implicit none
     private
 
@@ -39,11 +38,6 @@ module sph_shifting
 
     real(wp), parameter :: SHIFT_R = 0.2_wp
     integer, parameter :: SHIFT_N = 4
-    !> lambda from which a particle counts as inside the fluid (Marrone et al. 2010
-    !> scan the region below 0.75 for the surface)
-    real(wp), parameter :: LAMBDA_BULK = 0.75_wp
-    !> lambda below which a particle is a splash and is not shifted (Sun et al. 2017)
-    real(wp), parameter :: LAMBDA_SPLASH = 0.4_wp
     !> boundary neighbours whose normals' cosine is below this lie on two faces: a corner
     real(wp), parameter :: WALL_SAME_FACE = 0.9_wp
 
@@ -64,12 +58,7 @@ contains
         real(wp) :: lo_x, lo_y, hi_x, hi_y
 
         ! lambda of every fluid particle first: the second pass needs the neighbours'
-        ! (real_scratch is free between sorts); boundary particles count as inside
-        !$omp parallel do default(none) shared(state) private(i) schedule(static)
-        do i = 1, state%n
-            state%real_scratch(i) = 1.0_wp
-        end do
-        !$omp end parallel do
+        ! (real_scratch is free between sorts)
         call surface_measure(state, cells, scheme)
         call shift_vectors(state, cells, scheme, dt * max_speed / (2.0_wp * scheme%dx))
 
@@ -92,72 +81,6 @@ contains
         lo = [lo_x, lo_y]
         hi = [hi_x, hi_y]
     end subroutine shift_particles
-
-    !> lambda_i, the smallest eigenvalue of (the symmetric part of) B_i, into
-    !> real_scratch; and B_i's inverse applied to the colour gradient, the outward
-    !> normal, into shift_x, shift_y (unnormalised).
-    subroutine surface_measure(state, cells, scheme)
-        type(particle_state_t), intent(inout) :: state
-        type(cell_list_t), intent(in) :: cells
-        type(scheme_t), intent(in) :: scheme
-        integer :: k, i, j, s, n_segments
-        integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
-        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, support2, sx, sy, ddx, ddy, r2, f, gx, gy, sum_gx, sum_gy
-        real(wp) :: b11, b12, b21, b22, trace, gap, det
-
-        h = scheme%h
-        support2 = (kernel_support_factor(scheme%kernel) * h)**2
-        !$omp parallel do default(none) schedule(static) shared(state, cells, scheme, h, support2) &
-        !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y, sx, sy) &
-        !$omp private(ddx, ddy, r2, f, gx, gy, sum_gx, sum_gy, b11, b12, b21, b22, trace, gap, det)
-        do k = 1, state%n_fluid
-            i = state%fluid_index(k)
-            sum_gx = 0.0_wp
-            sum_gy = 0.0_wp
-            b11 = 0.0_wp
-            b12 = 0.0_wp
-            b21 = 0.0_wp
-            b22 = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    ddx = sx - state%x(j)
-                    ddy = sy - state%y(j)
-                    r2 = ddx * ddx + ddy * ddy
-                    if (r2 >= support2 .or. j == i) cycle
-                    ! grad_i W_ij = F (x_i - x_j)
-                    f = kernel_gradient_factor(scheme%kernel, sqrt(r2), h) &
-                        * lattice_volume(state, scheme, j)
-                    gx = f * ddx
-                    gy = f * ddy
-                    sum_gx = sum_gx + gx
-                    sum_gy = sum_gy + gy
-                    ! B = sum (x_j - x_i) (x) grad_i W_ij V_j
-                    b11 = b11 - ddx * gx
-                    b12 = b12 - ddx * gy
-                    b21 = b21 - ddy * gx
-                    b22 = b22 - ddy * gy
-                end do
-            end do
-            trace = 0.5_wp * (b11 + b22)
-            gap = sqrt(0.25_wp * (b11 - b22)**2 + (0.5_wp * (b12 + b21))**2)
-            state%real_scratch(i) = trace - gap
-            ! n = -B^-1 sum grad W V, the renormalised colour gradient
-            det = b11 * b22 - b12 * b21
-            if (abs(det) > 1.0e-6_wp) then
-                state%shift_x(i) = -(b22 * sum_gx - b12 * sum_gy) / det
-                state%shift_y(i) = -(-b21 * sum_gx + b11 * sum_gy) / det
-            else
-                state%shift_x(i) = -sum_gx
-                state%shift_y(i) = -sum_gy
-            end if
-        end do
-        !$omp end parallel do
-    end subroutine surface_measure
 
     !> The shift of every fluid particle into shift_x, shift_y (which hold the normals
     !> of surface_measure on entry, read by each particle for itself only);
@@ -259,20 +182,5 @@ contains
         end do
         !$omp end parallel do
     end subroutine shift_vectors
-
-    !> The volume particle j fills in the lattice: m / rho for fluid; for boundary
-    !> particles their area, m / rho0 (the Adami density of a wall particle grows with
-    !> the pressure it mirrors, and its m / rho with it would read the wall under
-    !> hydrostatic pressure as a sparse region and draw the fluid into it).
-    pure real(wp) function lattice_volume(state, scheme, j)
-        type(particle_state_t), intent(in) :: state
-        type(scheme_t), intent(in) :: scheme
-        integer, intent(in) :: j
-        if (state%kind(j) == KIND_FLUID) then
-            lattice_volume = state%volume(j)
-        else
-            lattice_volume = state%m(j) / scheme%rho0
-        end if
-    end function lattice_volume
 
 end module sph_shifting
