@@ -91,6 +91,14 @@ def report(folder: str) -> None:
               f"{SURFACE_AT} m {levels} T; crest {crest / draft:.2f} T at y {crest_y:.3f} m")
 
 
+def scheme_label(scheme) -> str:
+    """The options that set a run's treatment of tension and disorder, where not off."""
+    options = [f"{name} {getattr(scheme, name)}"
+               for name in ("reinit", "shifting", "tensile_control")
+               if getattr(scheme, name) != "off"]
+    return ", ".join(options) or "no shifting"
+
+
 def figure(folders: list[str], path: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -110,8 +118,8 @@ def figure(folders: list[str], path: str) -> None:
             shown = ax.scatter(particles.x[fluid], particles.y[fluid], s=size, lw=0,
                                c=particles.p[fluid] / 1e3, cmap="coolwarm", vmin=-50, vmax=50)
             ax.scatter(particles.x[body], particles.y[body], s=size, lw=0, color="k")
-            ax.set_title(f"T/dx {scene.resolution}, x/LPP {run.times[k] / scene.time_scale:.3f}",
-                         fontsize=9)
+            ax.set_title(f"T/dx {scene.resolution}, x/LPP {run.times[k] / scene.time_scale:.3f}"
+                         f"\n{scheme_label(scene.scheme)}", fontsize=9)
             ax.set_aspect("equal")
             ax.set_xlim(0, scene.half_width)
             ax.set_ylim(-scene.depth, 0.5 * scene.depth)
