@@ -10,9 +10,9 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from rotating_square import run_rotating_square
 
 from pysph_f import set_threads
-from pysph_f.cases import load_case
 from pysph_f.scenes import HydrostaticTank
 
 
@@ -27,36 +27,19 @@ def kinetic_energy(particles) -> float:
                                                      + particles.v[fluid]**2)))
 
 
-def rotating_square(shifting: str):
-    """The rotating square at L/dx = 50 and the dam break's h/dx = 1.5, where tension
-    breaks the middle up at t omega = 1.0 without shifting: the first t omega (in
-    steps of 0.1) with an empty cell in the middle, and the mean centre pressure over
-    t omega <= 0.1 over the exact one."""
-    patch = load_case("rotating-patch", ["scene.resolution=50", "scheme.h_ratio=1.5",
-                                         f'scheme.shifting="{shifting}"']).scene
-    solver = patch.solver(probe_interval=0.005 * patch.time_scale)
-    first_void = None
-    for k in range(1, 21):
-        solver.advance_to(k / 20 * patch.default_t_end)
-        if first_void is None and patch.interior_voids(solver.particles) > 0:
-            first_void = k / 20 * patch.t_end_omega
-    early = solver.series.times <= 0.1 * patch.time_scale
-    centre = float(np.mean(solver.series["p_centre"][early]))
-    return first_void, centre / patch.centre_pressure
-
-
 def test_shifting_keeps_the_rotating_square_whole():
     """No void in the middle to t omega = 2 (without shifting one opens at 1.0), and
     the centre pressure at the start within 1 % of the exact value (series)."""
-    first_void, centre = rotating_square("delta_plus")
-    print(f"with shifting: first void {first_void}, centre pressure {centre:.4f} of exact")
-    assert first_void is None
-    assert centre == pytest.approx(1.0, abs=0.01)
+    square = run_rotating_square(shifting="delta_plus")
+    print(f"with shifting: first void {square.first_void}, centre pressure "
+          f"{square.centre_pressure:.4f} of exact")
+    assert square.first_void is None
+    assert square.centre_pressure == pytest.approx(1.0, abs=0.01)
 
 
 def test_without_shifting_the_rotating_square_breaks_up():
     """The reference run of the test above: it must fail where shifting holds."""
-    first_void, _ = rotating_square("off")
+    first_void = run_rotating_square(shifting="off").first_void
     assert first_void is not None and first_void <= 1.5
 
 

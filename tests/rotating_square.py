@@ -1,0 +1,32 @@
+"""The rotating square (Colagrossi 2005) where tension breaks it up: L/dx = 50 and the
+dam break's h/dx = 1.5, to t omega = 2. Without shifting or tensile control an empty
+cell opens in the middle at t omega = 1.0; the tests of those options hold it whole."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from pysph_f.cases import load_case
+
+
+@dataclass(frozen=True)
+class SquareRun:
+    first_void: float | None     # first t omega (in steps of 0.1) with an empty middle cell
+    voids_at_end: int            # empty cells in the middle at t omega = 2
+    centre_pressure: float       # mean over t omega <= 0.1, over the exact value
+
+
+def run_rotating_square(**scheme: str) -> SquareRun:
+    """The square with the scheme options given (as strings, e.g. shifting="delta_plus")."""
+    patch = load_case("rotating-patch", ["scene.resolution=50", "scheme.h_ratio=1.5"]
+                      + [f'scheme.{name}="{value}"' for name, value in scheme.items()]).scene
+    solver = patch.solver(probe_interval=0.005 * patch.time_scale)
+    first_void = None
+    for k in range(1, 21):
+        solver.advance_to(k / 20 * patch.default_t_end)
+        if first_void is None and patch.interior_voids(solver.particles) > 0:
+            first_void = k / 20 * patch.t_end_omega
+    early = solver.series.times <= 0.1 * patch.time_scale
+    centre = float(np.mean(solver.series["p_centre"][early]))
+    return SquareRun(first_void, patch.interior_voids(solver.particles),
+                     centre / patch.centre_pressure)
