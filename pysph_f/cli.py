@@ -301,6 +301,10 @@ def _command_sweep(args) -> int:
         rows = sweep.run(scheduler=args.scheduler, workers=args.workers, threads=args.threads,
                          progress=progress)
     except KeyboardInterrupt:
+        rows = None
+    # a Ctrl-C reaches the workers too: on a loaded machine they can stop their runs and
+    # return before this process sees it, and the sweep then ends with interrupted points
+    if rows is None or any(row["status"] == "interrupted" for row in rows):
         finished = sum(row["status"] in ("ok", "failed") for row in sweep.table())
         _say(f"sweep {sweep.case_name}: interrupted, {finished} of {len(sweep.points)} points "
              f"finished (in {args.out / 'sweep.csv'}); the same command continues the rest")

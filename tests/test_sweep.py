@@ -230,6 +230,21 @@ def test_ctrl_c_checkpoints_the_runs_in_flight_and_the_same_command_continues(tm
         assert summary["status"] == "ok" and summary["restarts"] == 1
 
 
+def test_points_stopped_before_the_sweep_saw_the_ctrl_c_still_end_it_interrupted(
+        tmp_path, capsys, monkeypatch):
+    """The Ctrl-C reaches the workers too: on a loaded machine they stopped their runs
+    and returned before the sweep's own process had it, and the sweep ended as if its
+    points had failed (exit 3; seen once in CI on a machine running seven jobs)."""
+    def stopped_by_the_workers(self, **_):
+        return [dict(row, status="interrupted") for row in self.table()]
+
+    monkeypatch.setattr(Sweep, "run", stopped_by_the_workers)
+    argv = ["sweep", "sloshing", "--vary", "scene.period_ratio=0.9,1.1", "--out",
+            str(tmp_path / "stopped"), "--quiet"]
+    assert cli.main(argv) == cli.EXIT_INTERRUPTED
+    assert "interrupted, 0 of 2 points finished" in capsys.readouterr().err
+
+
 def test_a_killed_worker_costs_only_its_run_which_continues(tmp_path):
     out = tmp_path / "killed"
     process, workers = _start_sweep(out)
