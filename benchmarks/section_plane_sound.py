@@ -96,7 +96,7 @@ def scheme_label(scheme) -> str:
     options = [f"{name} {getattr(scheme, name)}"
                for name in ("reinit", "shifting", "tensile_control")
                if getattr(scheme, name) != "off"]
-    return ", ".join(options) or "no shifting"
+    return ", ".join(options) or "no reinit, shifting or tensile control"
 
 
 def figure(folders: list[str], path: str) -> None:
