@@ -4,6 +4,7 @@ their convergence (issue 5: numerical error against converged references).
     python benchmarks/converged_references.py front [--resolutions 40 80 160]
     python benchmarks/converged_references.py pressure [--resolutions 40 80 160] [--from DIR ...]
     python benchmarks/converged_references.py ship [--resolutions 10 20 40]
+    python benchmarks/converged_references.py ship_dtmb --resolutions 20 40 80 --from DIR ...
 
 Runs the default scheme at each resolution (or reads finished `pysph-f run` folders
 given with --from, the same order), prints the difference of each run from the
@@ -15,7 +16,10 @@ how it was made:
 - pressure: Zhou / Buchner P1 at 0.2 H, p / (rho g H) low-passed over 0.05 in
   t sqrt(g/H) (centred running mean), every fourth probe sample;
 - ship: the 2D+t wedge bow's crest (height over T, y / LPP) at the measure's sections
-  (default resolutions 10, 20, 40).
+  (default resolutions 10, 20, 40);
+- ship_dtmb: DTMB 5415's crest at every output to x / LPP 0.12, from finished
+  `pysph-f run ship-2dt` folders on the measure's plane (their scheme is the
+  reference's: the finest runs take hours, so they are not made here).
 """
 
 from __future__ import annotations
@@ -28,9 +32,11 @@ from pathlib import Path
 import numpy as np
 
 from pysph_f import set_threads, threads
-from pysph_f.bench.measures import (CONVERGED_FRONT, CONVERGED_P1, CONVERGED_SHIP_CREST,
+from pysph_f.bench.measures import (CONVERGED_DTMB_CREST, CONVERGED_FRONT, CONVERGED_P1,
+                                    CONVERGED_SHIP_CREST, DTMB_PLANE, DTMB_SECTIONS,
                                     FRONT_T_END_STAR, MEASURES, P1_HEIGHT, SHIP_SECTIONS,
                                     ship_crest_errors)
+from pysph_f.post.run_view import RunView
 from pysph_f.io.run_directory import RunDirectory
 from pysph_f.provenance import git_revision
 from pysph_f.reference import cases_dir
@@ -72,6 +78,31 @@ def ship_crests(resolution: int) -> np.ndarray:
     return np.array([[s["xi"], s["crest"], s["y"]] for s in samples])
 
 
+def run_crests(run_dir: str, resolution: int) -> tuple[np.ndarray, object]:
+    """Columns x / LPP, crest / T, y / LPP at every output of a finished ship run on
+    the DTMB measure's plane; and its scene."""
+    run = RunView(run_dir)
+    scene = run.scene
+    expected = {"hull": "dtmb5415", "resolution": resolution,
+                "xi_end": DTMB_SECTIONS[-1], **DTMB_PLANE}
+    for name, value in expected.items():
+        if getattr(scene, name) != value:
+            raise SystemExit(f"{run_dir}: scene.{name} is {getattr(scene, name)!r}, "
+                             f"the measure's plane needs {value!r}")
+    rows = []
+    for index, t in enumerate(run.times):
+        if t <= 0.0:
+            continue
+        y, height = scene.crest(run.snapshot(index).particle_set(), t)
+        rows.append([t / scene.time_scale, height / scene.hull_shape.draft,
+                     y / scene.hull_shape.lpp])
+    rows = np.array(rows)
+    if rows[-1, 0] < DTMB_SECTIONS[-1] - 1e-3:
+        raise SystemExit(f"{run_dir}: it ends at x/LPP {rows[-1, 0]:.3f}, before "
+                         f"{DTMB_SECTIONS[-1]}")
+    return rows, scene
+
+
 def write_reference(name: str, header: list[str], columns: str, data: np.ndarray) -> Path:
     path = cases_dir() / "reference" / name
     with open(path, "w") as f:
@@ -84,11 +115,11 @@ def write_reference(name: str, header: list[str], columns: str, data: np.ndarray
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("measure", choices=["front", "pressure", "ship"])
+    parser.add_argument("measure", choices=["front", "pressure", "ship", "ship_dtmb"])
     parser.add_argument("--resolutions", type=int, nargs="+", default=None,
                         help="default 40 80 160 (ship: 10 20 40)")
     parser.add_argument("--from", dest="run_dirs", nargs="+", default=None,
-                        help="pressure only: finished `pysph-f run dam-break` folders, "
+                        help="pressure and ship_dtmb: finished `pysph-f run` folders, "
                              "one per resolution")
     parser.add_argument("--threads", type=int, default=threads())
     args = parser.parse_args(argv)
@@ -132,6 +163,41 @@ def main(argv=None) -> int:
             "1 m across; crest = highest water connected to the bulk, on dx cells, at x / LPP = "
             + ", ".join(f"{xi:g}" for xi in SHIP_SECTIONS),
             f"resolution T/dx = {resolutions[-1]}; {stamp}",
+            "convergence: " + ("; ".join(lines) or "not shown, no coarser run"),
+            "xi = x / LPP, crest over T, y over LPP"], "xi,crest_over_draft,y_over_lpp",
+            reference)
+    elif args.measure == "ship_dtmb":
+        if not args.run_dirs or len(args.run_dirs) != len(resolutions):
+            parser.error("ship_dtmb takes --resolutions and one --from folder for each")
+        runs = {r: run_crests(d, r) for r, d in zip(resolutions, args.run_dirs)}
+        reference, finest = runs[resolutions[-1]]
+        lines = []
+        for r in resolutions[:-1]:
+            rows, scene = runs[r]
+            if scene.scheme != finest.scheme:
+                raise SystemExit(f"T/dx {r}: its scheme differs from the finest run's")
+            picked = [rows[int(np.argmin(abs(rows[:, 0] - xi)))] for xi in DTMB_SECTIONS]
+            samples = [{"xi": a, "crest": b, "y": c} for a, b, c in picked]
+            height, position = ship_crest_errors(samples, reference)
+            lines.append(f"T/dx = {r}: crest height {height:.4f}, its y {position:.4f} "
+                         f"(mean relative difference from T/dx = {resolutions[-1]})")
+            for xi, crest, y in picked:
+                print(f"  T/dx {r}, x/LPP {xi:.3f}: crest {crest:.4f} T (finest "
+                      f"{np.interp(xi, reference[:, 0], reference[:, 1]):.4f}), y {y:.4f} "
+                      f"LPP (finest {np.interp(xi, reference[:, 0], reference[:, 2]):.4f})")
+        print("\n".join(lines))
+        made = RunView(args.run_dirs[-1]).metadata["git_revision"]
+        scheme = finest.scheme
+        path = write_reference(CONVERGED_DTMB_CREST, [
+            "DATA SET: 2D+t bow wave crest, CONVERGED SPH RUN (pysph_f), DTMB 5415 (INSEAN 2340)",
+            f"LPP 5.72 m, T = 0.248 m, Fr 0.41; plane {DTMB_PLANE['half_width']:g} m across, "
+            f"{DTMB_PLANE['depth']:g} m deep, absorbing layer {DTMB_PLANE['absorbing_width']:g} m "
+            "along the far wall and bottom; crest = highest water connected to the bulk, on dx cells",
+            f"resolution T/dx = {resolutions[-1]}; made {datetime.date.today()} by "
+            f"benchmarks/converged_references.py from a `pysph-f run ship-2dt` at pysph_f "
+            f"revision {made}; scheme: kernel {scheme.kernel}, h/dx {scheme.h_ratio:g}, "
+            f"shifting {scheme.shifting}, tensile control {scheme.tensile_control}, "
+            f"diffusion {scheme.diffusion}",
             "convergence: " + ("; ".join(lines) or "not shown, no coarser run"),
             "xi = x / LPP, crest over T, y over LPP"], "xi,crest_over_draft,y_over_lpp",
             reference)

@@ -32,6 +32,14 @@ def test_every_variant_is_a_valid_scheme_and_differs_from_the_default():
             assert measure in MEASURES and resolution > 0
 
 
+def test_the_costly_ship_measure_runs_only_its_three_variants():
+    """DTMB 5415 costs minutes a run: the full preset runs it for the default and the
+    two schemes the ship case compares, not for every variant."""
+    chosen = {v.name for _, v, _ in PRESETS["full"].configurations(["ship_dtmb"])}
+    assert chosen == {"default", "h2.0", "shifting_tic_h2.0"}
+    assert len({v.name for _, v, _ in PRESETS["full"].configurations(["ship"])}) == len(VARIANTS)
+
+
 def test_a_sweep_can_be_limited_to_named_variants(tmp_path):
     chosen = {v.name for _, v, _ in PRESETS["full"].configurations(
         ["front"], ["default", "molteni_cfl0.4"])}

@@ -30,6 +30,12 @@ experiment is reported beside it.
   scheme), and of its distance from the centre plane beside it. There is no
   experiment for a wedge: no offset.
 
+- ``ship_dtmb``: the same for the source paper's frigate, DTMB 5415 at Fr = 0.41, on a
+  plane 0.8 m across and 0.8 m deep with an absorbing layer 0.2 m wide along its far
+  wall and bottom (without it the closed plane rings): the crest at x / LPP = 0.04,
+  0.08, 0.1 and 0.12 against our finest run (T/dx = 80 with particle shifting and the
+  tensile control at h/dx = 2). There is no published number for it here: no offset.
+
 - ``taylor_green``: the Taylor-Green vortex at Re = 100 in a periodic box to t U / L = 1,
   the variant's scheme with the physical viscosity U L / Re added; error: the velocity
   field's relative L2 error against the exact solution (exact reference), with the
@@ -58,6 +64,7 @@ BUCHNER_P1 = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"
 CONVERGED_FRONT = "converged_front_martin_moyce.csv"
 CONVERGED_P1 = "converged_pressure_P1_zhou.csv"
 CONVERGED_SHIP_CREST = "converged_ship_crest_wedge.csv"
+CONVERGED_DTMB_CREST = "converged_ship_crest_dtmb5415.csv"
 
 HYDROSTATIC_T_END_STAR = 10.0   # t sqrt(g/H): several acoustic and sloshing periods
 FRONT_T_END_STAR = 1.5          # t sqrt(g/H), H = 2a: the front is past Z = 3.5
@@ -65,6 +72,8 @@ PRESSURE_T_END_STAR = 6.6       # past the end of the [2.3, 6.5] window
 P1_HEIGHT = 0.12                # 0.2 H [m]
 SLOSHING_PERIODS = 4.0          # of T = 1.3 T1: past the two-period ramp, two beats' worth
 SHIP_SECTIONS = (0.05, 0.1, 0.15, 0.2)   # x / LPP of the crests compared
+DTMB_SECTIONS = (0.04, 0.08, 0.1, 0.12)  # past the stem's start-up, before x / LPP 0.12
+DTMB_PLANE = {"half_width": 0.8, "depth": 0.8, "absorbing_width": 0.2}
 TAYLOR_GREEN_REYNOLDS = 100.0   # U L / nu, as benchmarks/taylor_green.py
 
 
@@ -138,8 +147,17 @@ def _ship_scene(resolution: int, scheme: Scheme):
                        resolution=resolution, scheme=scheme)
 
 
+def _dtmb_scene(resolution: int, scheme: Scheme):
+    return ShipSection(hull="dtmb5415", froude=0.41, xi_end=DTMB_SECTIONS[-1],
+                       resolution=resolution, scheme=scheme, **DTMB_PLANE)
+
+
 def _ship_sample_times(scene) -> list:
     return [xi * scene.time_scale for xi in SHIP_SECTIONS]
+
+
+def _dtmb_sample_times(scene) -> list:
+    return [xi * scene.time_scale for xi in DTMB_SECTIONS]
 
 
 def _ship_sample(scene, solver) -> dict:
@@ -162,6 +180,11 @@ def ship_crest_errors(samples: list, reference: np.ndarray) -> tuple[float, floa
 
 def _ship_score(scene, solver, samples) -> dict:
     height, position = ship_crest_errors(samples, load_reference(CONVERGED_SHIP_CREST))
+    return {"error": height, "position_error": position, "experiment_offset": float("nan")}
+
+
+def _dtmb_score(scene, solver, samples) -> dict:
+    height, position = ship_crest_errors(samples, load_reference(CONVERGED_DTMB_CREST))
     return {"error": height, "position_error": position, "experiment_offset": float("nan")}
 
 
@@ -196,6 +219,11 @@ MEASURES = {
                     "mean relative error of the crest height, x/LPP 0.05 to 0.2",
                     "finest run, T/dx = 40", _ship_scene, _ship_score,
                     _ship_sample_times, _ship_sample, resolution_label="T/dx"),
+    "ship_dtmb": Measure("ship_dtmb", "2D+t DTMB 5415 (Fr 0.41): the bow wave's crest",
+                         "mean relative error of the crest height, x/LPP 0.04 to 0.12",
+                         "finest run, T/dx = 80, shifting + tensile control",
+                         _dtmb_scene, _dtmb_score, _dtmb_sample_times, _ship_sample,
+                         resolution_label="T/dx"),
     "taylor_green": Measure("taylor_green", "Taylor-Green vortex, Re = 100, t U/L = 1",
                             "relative L2 error of the velocity field", "exact solution",
                             _taylor_green_scene, _taylor_green_score,

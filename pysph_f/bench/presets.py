@@ -8,7 +8,8 @@ the linear sloshing case's (h/dx = 2 without artificial viscosity: pure delta-SP
 `h2.0`, with it, is the violent sloshing cases'; `h2.5_alpha0` is a wider kernel
 still, on which the free first mode's period error falls from -0.5 % to -0.25 %).
 `shifting` adds delta-plus particle shifting, and `shifting_h2.0` does so at the
-tensile-stable h/dx = 2 of the rotating square.
+tensile-stable h/dx = 2 of the rotating square; `shifting_tic_h2.0` adds the tensile
+control of Sun et al. (2018) to it (the scheme that holds DTMB 5415's section together).
 The quintic spline runs at h/dx = 1.2: its support is 3h, so that h keeps about as
 many neighbours (support 3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather
 than 2.25 times as many.
@@ -48,6 +49,8 @@ VARIANTS = {v.name: v for v in [
     Variant("h2.5_alpha0", {"h_ratio": 2.5, "alpha": 0.0}),
     Variant("shifting", {"shifting": "delta_plus"}),
     Variant("shifting_h2.0", {"shifting": "delta_plus", "h_ratio": 2.0}),
+    Variant("shifting_tic_h2.0", {"shifting": "delta_plus", "tensile_control": "sun2018",
+                                  "h_ratio": 2.0}),
 ]}
 
 
@@ -58,12 +61,14 @@ class Preset:
     name: str
     resolutions: dict
     variants: tuple
+    #: measures run for only some of the variants (the costly ones)
+    measure_variants: dict = field(default_factory=dict)
 
     def configurations(self, measures=None, variants=None):
         for measure, resolutions in self.resolutions.items():
             if measures and measure not in measures:
                 continue
-            for variant in self.variants:
+            for variant in self.measure_variants.get(measure, self.variants):
                 if variants and variant not in variants:
                     continue
                 for resolution in resolutions:
@@ -77,9 +82,11 @@ PRESETS = {
                      "cfl0.4", "h2.0_alpha0")),
     # about 40 minutes on 2 cores (one process per run, one thread each) without the
     # ship and Taylor-Green measures; they add about 4 and 1 minutes a variant
-    # (`--measure ship --variant ...`)
+    # (`--measure ship --variant ...`), and DTMB 5415 about 25 minutes for its three
     "full": Preset("full", {"hydrostatic": (10, 20, 40), "front": (20, 40, 80),
                             "pressure": (20, 40), "sloshing": (25, 50),
-                            "ship": (10, 14, 20), "taylor_green": (25, 50, 100)},
-                   tuple(VARIANTS)),
+                            "ship": (10, 14, 20), "ship_dtmb": (10, 14, 20),
+                            "taylor_green": (25, 50, 100)},
+                   tuple(VARIANTS),
+                   measure_variants={"ship_dtmb": ("default", "h2.0", "shifting_tic_h2.0")}),
 }

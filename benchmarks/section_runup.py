@@ -1,0 +1,131 @@
+"""The water on the hull in a 2D+t ship section (issue 14): how high it runs up the side,
+and how thick the sheet is, for runs of one case at several resolutions.
+
+For each finished run folder (a `ship-2dt` run with snapshots), at x/LPP 0.02 ... 0.12:
+
+- the crest (the scene's own measure: the highest water connected to the bulk) and its
+  distance from the hull's side at that height;
+- the run-up: the highest fluid particle within 2 dx of the hull's contour, over T;
+- the sheet: at half the run-up's height, the water's extent out from the hull's
+  contour along that level, on dx cells, up to the first empty one; in metres and in dx.
+
+A crest that sits on the hull and a sheet a few dx thick say that the crest is the
+run-up, whose height a coarser lattice cannot hold.
+
+With --figure the fluid near the hull at x/LPP 0.02, 0.04 and 0.08, a column per run.
+
+    python benchmarks/section_runup.py RUN_T20 RUN_T40 RUN_T80 [--figure FILE.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from pysph_f.particles import BODY, FLUID
+from pysph_f.post.run_view import RunView
+
+SECTIONS = (0.02, 0.04, 0.06, 0.08, 0.10, 0.12)
+FIGURE_SECTIONS = (0.02, 0.04, 0.08)
+NEAR_HULL = 2.0      # dx from the contour that counts as on the hull
+
+
+def nearest_snapshot(run: RunView, xi: float) -> int:
+    sections = np.asarray(run.times) / run.scene.time_scale
+    return int(np.argmin(np.abs(sections - xi)))
+
+
+def runup(scene, particles, xi: float, dx: float) -> tuple[float, float]:
+    """Height [m] of the highest fluid within NEAR_HULL dx of the contour, and the
+    sheet's extent [m] out from the contour at half that height."""
+    fluid = particles.kind == FLUID
+    x, z = particles.x[fluid], particles.y[fluid]
+    breadth = np.asarray(scene.hull_shape.half_breadth(xi, z))
+    # fluid deeper than a dx inside the contour is among the body layers, not on the side
+    on_hull = (x - breadth > -dx) & (x - breadth < NEAR_HULL * dx)
+    if not on_hull.any():
+        return float("nan"), float("nan")
+    height = float(z[on_hull].max())
+    level = 0.5 * height
+    row = np.abs(z - level) < 0.5 * dx
+    wall = float(scene.hull_shape.half_breadth(xi, np.array([level]))[0])
+    cells = set(np.floor((x[row] - wall) / dx).astype(int).tolist())
+    near = [c for c in cells if -1 <= c <= 1]
+    if not near:
+        return height, 0.0
+    first = last = min(near)
+    while last + 1 in cells:
+        last += 1
+    return height, (last + 1 - max(first, 0)) * dx
+
+
+def report(folder: str) -> None:
+    run = RunView(folder)
+    scene = run.scene
+    draft, lpp, dx = scene.hull_shape.draft, scene.hull_shape.lpp, run.dx
+    print(f"{folder}: {scene.name}, T/dx {scene.resolution}, dx {dx * 1e3:.2f} mm")
+    for xi in SECTIONS:
+        k = nearest_snapshot(run, xi)
+        at = run.times[k] / scene.time_scale
+        if abs(at - xi) > 2e-3:
+            continue
+        particles = run.snapshot(k).particle_set()
+        crest_y, crest = scene.crest(particles, run.times[k])
+        off_hull = crest_y - float(scene.hull_shape.half_breadth(at, np.array([crest]))[0])
+        height, sheet = runup(scene, particles, at, dx)
+        print(f"  x/LPP {at:.3f}: crest {crest / draft:.3f} T at y/LPP {crest_y / lpp:.4f}, "
+              f"{off_hull / dx:5.1f} dx off the hull; run-up {height / draft:.3f} T; sheet at "
+              f"half its height {sheet * 1e3:5.1f} mm = {sheet / dx:4.1f} dx")
+
+
+def figure(folders: list[str], path: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(FIGURE_SECTIONS), len(folders), squeeze=False, sharex=True,
+                             sharey=True, figsize=(4.2 * len(folders), 4.4 * len(FIGURE_SECTIONS)))
+    for j, folder in enumerate(folders):
+        run = RunView(folder)
+        scene = run.scene
+        draft = scene.hull_shape.draft
+        size = 0.5 if scene.resolution >= 80 else 1.5 if scene.resolution >= 40 else 5.0
+        for i, xi in enumerate(FIGURE_SECTIONS):
+            ax = axes[i, j]
+            k = nearest_snapshot(run, xi)
+            particles = run.snapshot(k).particle_set()
+            fluid, body = particles.kind == FLUID, particles.kind == BODY
+            ax.scatter(particles.x[fluid], particles.y[fluid], s=size, lw=0, color="tab:blue")
+            ax.scatter(particles.x[body], particles.y[body], s=size, lw=0, color="k")
+            crest_y, crest = scene.crest(particles, run.times[k])
+            ax.plot([crest_y], [crest], "+", color="tab:red", ms=14, mew=2)
+            ax.set_title(f"T/dx {scene.resolution}, x/LPP {run.times[k] / scene.time_scale:.3f}: "
+                         f"crest {crest / draft:.2f} T (+)", fontsize=9)
+            ax.set_aspect("equal")
+            ax.set_xlim(0.0, 0.3)
+            ax.set_ylim(-0.15, 0.25)
+    for ax in axes[-1]:
+        ax.set_xlabel("y (m)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("z (m)")
+    fig.suptitle("Fluid (blue) and hull (black) near the side; the crest is the scene's measure")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    print(f"wrote {path}")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+", help="finished ship-2dt run folders")
+    parser.add_argument("--figure", default=None, help="write the near-hull figure here")
+    args = parser.parse_args(argv)
+    for folder in args.runs:
+        report(folder)
+    if args.figure:
+        figure(args.runs, args.figure)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
