@@ -91,7 +91,8 @@ def run_crests(run_dir: str, resolution: int) -> tuple[np.ndarray, object]:
                              f"the measure's plane needs {value!r}")
     rows = []
     for index, t in enumerate(run.times):
-        if t <= 0.0:
+        # the final snapshot repeats the last output when the run ends on one
+        if t <= 0.0 or (rows and t / scene.time_scale <= rows[-1][0] + 1e-9):
             continue
         y, height = scene.crest(run.snapshot(index).particle_set(), t)
         rows.append([t / scene.time_scale, height / scene.hull_shape.draft,
@@ -189,7 +190,8 @@ def main(argv=None) -> int:
         made = RunView(args.run_dirs[-1]).metadata["git_revision"]
         scheme = finest.scheme
         path = write_reference(CONVERGED_DTMB_CREST, [
-            "DATA SET: 2D+t bow wave crest, CONVERGED SPH RUN (pysph_f), DTMB 5415 (INSEAN 2340)",
+            "DATA SET: 2D+t bow wave crest, FINEST SPH RUN (pysph_f), NOT CONVERGED, DTMB 5415 "
+            "(INSEAN 2340)",
             f"LPP 5.72 m, T = 0.248 m, Fr 0.41; plane {DTMB_PLANE['half_width']:g} m across, "
             f"{DTMB_PLANE['depth']:g} m deep, absorbing layer {DTMB_PLANE['absorbing_width']:g} m "
             "along the far wall and bottom; crest = highest water connected to the bulk, on dx cells",

@@ -1,16 +1,20 @@
-"""The water on the hull in a 2D+t ship section (issue 14): how high it runs up the side,
-and how thick the sheet is, for runs of one case at several resolutions.
+"""The water on the hull in a 2D+t ship section (issue 14): where the crest stands
+against the hull's side, and how high the water runs up it, for runs of one case at
+several resolutions.
 
-For each finished run folder (a `ship-2dt` run with snapshots), at x/LPP 0.02 ... 0.12:
+For each finished run folder (a `ship-2dt` run with snapshots), at x/LPP 0.01 ... 0.12:
 
 - the crest (the scene's own measure: the highest water connected to the bulk) and its
-  distance from the hull's side at that height;
-- the run-up: the highest fluid particle within 2 dx of the hull's contour, over T;
-- the sheet: at half the run-up's height, the water's extent out from the hull's
-  contour along that level, on dx cells, up to the first empty one; in metres and in dx.
+  distance from the hull's side at that height, in dx;
+- the run-up: the highest fluid particle from 1 dx inside to 2 dx outside the hull's
+  contour, over T (it may be a drop above the crest, not connected to it);
+- the gap: how far the water stands off the hull's side below the waterline, the mean
+  over levels z = -0.1 ... -0.01 m (one a dx) of the innermost fluid's distance from the
+  contour, in dx. Water on the wall sits about half a dx off it; more says the water has
+  parted from the hull.
 
-A crest that sits on the hull and a sheet a few dx thick say that the crest is the
-run-up, whose height a coarser lattice cannot hold.
+A crest within a dx or two of the side is the run-up on the hull, not a wave standing
+off it.
 
 With --figure the fluid near the hull at x/LPP 0.02, 0.04 and 0.08, a column per run.
 
@@ -26,9 +30,10 @@ import numpy as np
 from pysph_f.particles import BODY, FLUID
 from pysph_f.post.run_view import RunView
 
-SECTIONS = (0.02, 0.04, 0.06, 0.08, 0.10, 0.12)
+SECTIONS = (0.01, 0.02, 0.04, 0.06, 0.08, 0.10, 0.12)
 FIGURE_SECTIONS = (0.02, 0.04, 0.08)
 NEAR_HULL = 2.0      # dx from the contour that counts as on the hull
+GAP_LEVELS = (-0.1, -0.01)   # m, below the waterline, above the bilge
 
 
 def nearest_snapshot(run: RunView, xi: float) -> int:
@@ -36,28 +41,27 @@ def nearest_snapshot(run: RunView, xi: float) -> int:
     return int(np.argmin(np.abs(sections - xi)))
 
 
-def runup(scene, particles, xi: float, dx: float) -> tuple[float, float]:
-    """Height [m] of the highest fluid within NEAR_HULL dx of the contour, and the
-    sheet's extent [m] out from the contour at half that height."""
+def runup(scene, particles, xi: float, dx: float) -> float:
+    """Height [m] of the highest fluid near the hull's contour (NaN if none)."""
     fluid = particles.kind == FLUID
     x, z = particles.x[fluid], particles.y[fluid]
-    breadth = np.asarray(scene.hull_shape.half_breadth(xi, z))
+    offset = x - np.asarray(scene.hull_shape.half_breadth(xi, z))
     # fluid deeper than a dx inside the contour is among the body layers, not on the side
-    on_hull = (x - breadth > -dx) & (x - breadth < NEAR_HULL * dx)
-    if not on_hull.any():
-        return float("nan"), float("nan")
-    height = float(z[on_hull].max())
-    level = 0.5 * height
-    row = np.abs(z - level) < 0.5 * dx
-    wall = float(scene.hull_shape.half_breadth(xi, np.array([level]))[0])
-    cells = set(np.floor((x[row] - wall) / dx).astype(int).tolist())
-    near = [c for c in cells if -1 <= c <= 1]
-    if not near:
-        return height, 0.0
-    first = last = min(near)
-    while last + 1 in cells:
-        last += 1
-    return height, (last + 1 - max(first, 0)) * dx
+    on_hull = (offset > -dx) & (offset < NEAR_HULL * dx)
+    return float(z[on_hull].max()) if on_hull.any() else float("nan")
+
+
+def side_gap(scene, particles, xi: float, dx: float) -> float:
+    """Mean distance [m] of the innermost fluid from the contour over GAP_LEVELS."""
+    fluid = particles.kind == FLUID
+    x, z = particles.x[fluid], particles.y[fluid]
+    offset = x - np.asarray(scene.hull_shape.half_breadth(xi, z))
+    gaps = []
+    for level in np.arange(GAP_LEVELS[0], GAP_LEVELS[1], dx):
+        row = (np.abs(z - level) < 0.5 * dx) & (offset > -dx)
+        if row.any():
+            gaps.append(offset[row].min())
+    return float(np.mean(gaps)) if gaps else float("nan")
 
 
 def report(folder: str) -> None:
@@ -73,10 +77,18 @@ def report(folder: str) -> None:
         particles = run.snapshot(k).particle_set()
         crest_y, crest = scene.crest(particles, run.times[k])
         off_hull = crest_y - float(scene.hull_shape.half_breadth(at, np.array([crest]))[0])
-        height, sheet = runup(scene, particles, at, dx)
+        height = runup(scene, particles, at, dx)
+        gap = side_gap(scene, particles, at, dx)
         print(f"  x/LPP {at:.3f}: crest {crest / draft:.3f} T at y/LPP {crest_y / lpp:.4f}, "
-              f"{off_hull / dx:5.1f} dx off the hull; run-up {height / draft:.3f} T; sheet at "
-              f"half its height {sheet * 1e3:5.1f} mm = {sheet / dx:4.1f} dx")
+              f"{off_hull / dx:5.1f} dx off the hull; run-up {height / draft:.3f} T; "
+              f"water off the side below the waterline {gap / dx:4.1f} dx ({gap * 1e3:.1f} mm)")
+
+
+def scheme_label(scheme) -> str:
+    """The options that set how the water holds to the hull, where not off."""
+    options = [f"{name} {getattr(scheme, name)}" for name in ("shifting", "tensile_control")
+               if getattr(scheme, name) != "off"]
+    return ", ".join(options) or "default scheme"
 
 
 def figure(folders: list[str], path: str) -> None:
@@ -85,7 +97,7 @@ def figure(folders: list[str], path: str) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(len(FIGURE_SECTIONS), len(folders), squeeze=False, sharex=True,
-                             sharey=True, figsize=(4.2 * len(folders), 4.4 * len(FIGURE_SECTIONS)))
+                             sharey=True, figsize=(4.2 * len(folders), 5.4 * len(FIGURE_SECTIONS)))
     for j, folder in enumerate(folders):
         run = RunView(folder)
         scene = run.scene
@@ -101,10 +113,11 @@ def figure(folders: list[str], path: str) -> None:
             crest_y, crest = scene.crest(particles, run.times[k])
             ax.plot([crest_y], [crest], "+", color="tab:red", ms=14, mew=2)
             ax.set_title(f"T/dx {scene.resolution}, x/LPP {run.times[k] / scene.time_scale:.3f}: "
-                         f"crest {crest / draft:.2f} T (+)", fontsize=9)
+                         f"crest {crest / draft:.2f} T (+)\n{scheme_label(scene.scheme)}",
+                         fontsize=9)
             ax.set_aspect("equal")
             ax.set_xlim(0.0, 0.3)
-            ax.set_ylim(-0.15, 0.25)
+            ax.set_ylim(-0.15, 0.35)
     for ax in axes[-1]:
         ax.set_xlabel("y (m)")
     for ax in axes[:, 0]:

@@ -155,3 +155,15 @@ def test_converged_references_cover_what_the_measures_read():
     assert pressure[0, 0] < 2.3 and pressure[-1, 0] > 6.5
     for name in (CONVERGED_FRONT, CONVERGED_P1):
         assert "CONVERGED SPH RUN" in reference_header(name)
+
+
+def test_the_dtmb_reference_covers_the_measures_sections():
+    from pysph_f.bench.measures import CONVERGED_DTMB_CREST, DTMB_SECTIONS
+    from pysph_f.reference import load_reference, reference_header
+
+    crest = load_reference(CONVERGED_DTMB_CREST)
+    assert crest[0, 0] < DTMB_SECTIONS[0] and crest[-1, 0] >= DTMB_SECTIONS[-1] - 1e-3
+    assert np.all(np.diff(crest[:, 0]) > 0) and np.all(crest[:, 1:] > 0)
+    header = reference_header(CONVERGED_DTMB_CREST)
+    # the finest run, not a converged one: the header says so
+    assert "FINEST SPH RUN" in header and "NOT CONVERGED" in header and "T/dx = 80" in header

@@ -34,7 +34,8 @@ experiment is reported beside it.
   plane 0.8 m across and 0.8 m deep with an absorbing layer 0.2 m wide along its far
   wall and bottom (without it the closed plane rings): the crest at x / LPP = 0.04,
   0.08, 0.1 and 0.12 against our finest run (T/dx = 80 with particle shifting and the
-  tensile control at h/dx = 2). There is no published number for it here: no offset.
+  tensile control at h/dx = 2; not converged: T/dx 40 is 65 % below it, README). There
+  is no published number for it here: no offset.
 
 - ``taylor_green``: the Taylor-Green vortex at Re = 100 in a periodic box to t U / L = 1,
   the variant's scheme with the physical viscosity U L / Re added; error: the velocity
@@ -221,7 +222,7 @@ MEASURES = {
                     _ship_sample_times, _ship_sample, resolution_label="T/dx"),
     "ship_dtmb": Measure("ship_dtmb", "2D+t DTMB 5415 (Fr 0.41): the bow wave's crest",
                          "mean relative error of the crest height, x/LPP 0.04 to 0.12",
-                         "finest run, T/dx = 80, shifting + tensile control",
+                         "finest run (not converged), T/dx = 80, shifting + tensile control",
                          _dtmb_scene, _dtmb_score, _dtmb_sample_times, _ship_sample,
                          resolution_label="T/dx"),
     "taylor_green": Measure("taylor_green", "Taylor-Green vortex, Re = 100, t U/L = 1",
