@@ -36,8 +36,8 @@ from pysph_f.bench.measures import (CONVERGED_DTMB_CREST, CONVERGED_FRONT, CONVE
                                     CONVERGED_SHIP_CREST, DTMB_PLANE, DTMB_SECTIONS,
                                     FRONT_T_END_STAR, MEASURES, P1_HEIGHT, SHIP_SECTIONS,
                                     ship_crest_errors)
-from pysph_f.post.run_view import RunView
 from pysph_f.io.run_directory import RunDirectory
+from pysph_f.post.run_view import RunView
 from pysph_f.provenance import git_revision
 from pysph_f.reference import cases_dir
 from pysph_f.scheme import Scheme

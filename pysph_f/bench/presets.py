@@ -9,7 +9,8 @@ the linear sloshing case's (h/dx = 2 without artificial viscosity: pure delta-SP
 still, on which the free first mode's period error falls from -0.5 % to -0.25 %).
 `shifting` adds delta-plus particle shifting, and `shifting_h2.0` does so at the
 tensile-stable h/dx = 2 of the rotating square; `shifting_tic_h2.0` adds the tensile
-control of Sun et al. (2018) to it (the scheme that holds DTMB 5415's section together).
+control of Sun et al. (2018) to it (it closed the voids behind DTMB 5415's dome at
+T/dx 40, but lets the water go from the hull's side on coarse lattices: README).
 The quintic spline runs at h/dx = 1.2: its support is 3h, so that h keeps about as
 many neighbours (support 3.6 dx) as Wendland C2 at h/dx = 1.5 (support 3 dx) rather
 than 2.25 times as many.
@@ -82,7 +83,7 @@ PRESETS = {
                      "cfl0.4", "h2.0_alpha0")),
     # about 40 minutes on 2 cores (one process per run, one thread each) without the
     # ship and Taylor-Green measures; they add about 4 and 1 minutes a variant
-    # (`--measure ship --variant ...`), and DTMB 5415 about 25 minutes for its three
+    # (`--measure ship --variant ...`), and DTMB 5415 about 13 minutes for its three
     "full": Preset("full", {"hydrostatic": (10, 20, 40), "front": (20, 40, 80),
                             "pressure": (20, 40), "sloshing": (25, 50),
                             "ship": (10, 14, 20), "ship_dtmb": (10, 14, 20),
