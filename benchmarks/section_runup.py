@@ -29,16 +29,12 @@ import numpy as np
 
 from pysph_f.particles import BODY, FLUID
 from pysph_f.post.run_view import RunView
+from section_plane_sound import nearest_snapshot, scheme_label
 
 SECTIONS = (0.01, 0.02, 0.04, 0.06, 0.08, 0.10, 0.12)
 FIGURE_SECTIONS = (0.02, 0.04, 0.08)
 NEAR_HULL = 2.0      # dx from the contour that counts as on the hull
 GAP_LEVELS = (-0.1, -0.01)   # m, below the waterline, above the bilge
-
-
-def nearest_snapshot(run: RunView, xi: float) -> int:
-    sections = np.asarray(run.times) / run.scene.time_scale
-    return int(np.argmin(np.abs(sections - xi)))
 
 
 def runup(scene, particles, xi: float, dx: float) -> float:
@@ -82,13 +78,6 @@ def report(folder: str) -> None:
         print(f"  x/LPP {at:.3f}: crest {crest / draft:.3f} T at y/LPP {crest_y / lpp:.4f}, "
               f"{off_hull / dx:5.1f} dx off the hull; run-up {height / draft:.3f} T; "
               f"water off the side below the waterline {gap / dx:4.1f} dx ({gap * 1e3:.1f} mm)")
-
-
-def scheme_label(scheme) -> str:
-    """The options that set how the water holds to the hull, where not off."""
-    options = [f"{name} {getattr(scheme, name)}" for name in ("shifting", "tensile_control")
-               if getattr(scheme, name) != "off"]
-    return ", ".join(options) or "default scheme"
 
 
 def figure(folders: list[str], path: str) -> None:

@@ -49,6 +49,7 @@ The references are files in cases/reference made by benchmarks/converged_referen
 from __future__ import annotations
 
 import resource
+from functools import partial
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -153,12 +154,8 @@ def _dtmb_scene(resolution: int, scheme: Scheme):
                        resolution=resolution, scheme=scheme, **DTMB_PLANE)
 
 
-def _ship_sample_times(scene) -> list:
-    return [xi * scene.time_scale for xi in SHIP_SECTIONS]
-
-
-def _dtmb_sample_times(scene) -> list:
-    return [xi * scene.time_scale for xi in DTMB_SECTIONS]
+def _section_times(sections: tuple, scene) -> list:
+    return [xi * scene.time_scale for xi in sections]
 
 
 def _ship_sample(scene, solver) -> dict:
@@ -179,13 +176,8 @@ def ship_crest_errors(samples: list, reference: np.ndarray) -> tuple[float, floa
             float(np.mean(np.abs(y - ref_y) / ref_y)))
 
 
-def _ship_score(scene, solver, samples) -> dict:
-    height, position = ship_crest_errors(samples, load_reference(CONVERGED_SHIP_CREST))
-    return {"error": height, "position_error": position, "experiment_offset": float("nan")}
-
-
-def _dtmb_score(scene, solver, samples) -> dict:
-    height, position = ship_crest_errors(samples, load_reference(CONVERGED_DTMB_CREST))
+def _crest_score(reference: str, scene, solver, samples) -> dict:
+    height, position = ship_crest_errors(samples, load_reference(reference))
     return {"error": height, "position_error": position, "experiment_offset": float("nan")}
 
 
@@ -218,12 +210,15 @@ MEASURES = {
                         resolution_label="L/dx"),
     "ship": Measure("ship", "2D+t wedge bow (10 deg, Fr 0.41): the bow wave's crest",
                     "mean relative error of the crest height, x/LPP 0.05 to 0.2",
-                    "finest run, T/dx = 40", _ship_scene, _ship_score,
-                    _ship_sample_times, _ship_sample, resolution_label="T/dx"),
+                    "finest run, T/dx = 40", _ship_scene,
+                    partial(_crest_score, CONVERGED_SHIP_CREST),
+                    partial(_section_times, SHIP_SECTIONS), _ship_sample,
+                    resolution_label="T/dx"),
     "ship_dtmb": Measure("ship_dtmb", "2D+t DTMB 5415 (Fr 0.41): the bow wave's crest",
                          "mean relative error of the crest height, x/LPP 0.04 to 0.12",
                          "finest run (not converged), T/dx = 80, shifting + tensile control",
-                         _dtmb_scene, _dtmb_score, _dtmb_sample_times, _ship_sample,
+                         _dtmb_scene, partial(_crest_score, CONVERGED_DTMB_CREST),
+                         partial(_section_times, DTMB_SECTIONS), _ship_sample,
                          resolution_label="T/dx"),
     "taylor_green": Measure("taylor_green", "Taylor-Green vortex, Re = 100, t U/L = 1",
                             "relative L2 error of the velocity field", "exact solution",
