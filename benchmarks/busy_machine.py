@@ -1,7 +1,7 @@
 """Speed on a machine that other processes are using too (issue 11, item 7).
 
 The still-water tank at H/dx = 40 (3,200 fluid particles) for a fixed number of steps,
-on 1 and 2 OpenMP threads and on the default automatic count (pysph_f.thread_policy:
+on 1 and 2 OpenMP threads and on the default automatic count (pysph_f.core.thread_policy:
 as many threads as there are cores that others leave free), alone and beside 1 or 2
 processes that each keep a core busy; under libgomp's default wait (spin 300,000 times,
 then sleep: `default`) and with waiting threads that sleep at once (`passive`,

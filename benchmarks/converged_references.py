@@ -37,18 +37,20 @@ from pathlib import Path
 import numpy as np
 
 from pysph_f import set_threads, threads
-from pysph_f.bench.measures import (CONVERGED_DTMB_CREST, CONVERGED_FRONT, CONVERGED_P1,
-                                    CONVERGED_SHIP_CREST, CONVERGED_WIGLEY_SURFACE, SHIP_PLANE,
-                                    DTMB_SECTIONS, FRONT_T_END_STAR, MEASURES, P1_HEIGHT,
-                                    SHIP_SECTIONS, WIGLEY_HULL, WIGLEY_OFF_HULL,
-                                    WIGLEY_SECTIONS, ship_crest_errors, surface_off_hull,
-                                    wigley_errors)
+from pysph_f.core.scheme import Scheme
+from pysph_f.io.reference import cases_dir
 from pysph_f.io.run_directory import RunDirectory
 from pysph_f.post.run_view import RunView
-from pysph_f.provenance import git_revision
-from pysph_f.reference import cases_dir
-from pysph_f.scheme import Scheme
+from pysph_f.run.provenance import git_revision
 from pysph_f.scenes.dam_break import front_error, moving_average
+from pysph_f.studies.error_vs_time.measures import (CONVERGED_DTMB_CREST, CONVERGED_FRONT,
+                                                    CONVERGED_P1, CONVERGED_SHIP_CREST,
+                                                    CONVERGED_WIGLEY_SURFACE, DTMB_SECTIONS,
+                                                    FRONT_T_END_STAR, MEASURES, P1_HEIGHT,
+                                                    SHIP_PLANE, SHIP_SECTIONS, WIGLEY_HULL,
+                                                    WIGLEY_OFF_HULL, WIGLEY_SECTIONS,
+                                                    ship_crest_errors, surface_off_hull,
+                                                    wigley_errors)
 
 
 def front_series(resolution: int):

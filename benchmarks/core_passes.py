@@ -23,9 +23,8 @@ import math
 import statistics
 import sys
 
-
 from pysph_f import _core, set_threads, threads
-from pysph_f.scheme import Scheme
+from pysph_f.core.scheme import Scheme
 from pysph_f.scenes import HydrostaticTank
 
 

@@ -20,8 +20,8 @@ import sys
 
 import numpy as np
 
+from pysph_f.io.reference import load_reference
 from pysph_f.post.run_view import RunView
-from pysph_f.reference import load_reference
 from pysph_f.scenes.dam_break import front_error, pressure_metrics
 
 BUCHNER_P1 = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"

@@ -47,9 +47,9 @@ import sys
 import numpy as np
 
 from pysph_f import FLUID, Scheme, set_threads
+from pysph_f.core.probes import Probe
+from pysph_f.io.reference import load_reference
 from pysph_f.post.sph import KernelSpec, kernel_pairs
-from pysph_f.probes import Probe
-from pysph_f.reference import load_reference
 from pysph_f.scenes import DamBreak
 from pysph_f.scenes.dam_break import moving_average, pressure_metrics
 

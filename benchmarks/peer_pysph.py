@@ -49,10 +49,10 @@ from pathlib import Path
 import numpy as np
 
 from pysph_f import Scheme, set_threads, threads
-from pysph_f.reference import load_reference
+from pysph_f.io.reference import load_reference
 from pysph_f.scenes import DamBreak
 from pysph_f.scenes.dam_break import front_error
-from pysph_f.bench.measures import CONVERGED_FRONT
+from pysph_f.studies.error_vs_time.measures import CONVERGED_FRONT
 
 HERE = Path(__file__).resolve().parent
 DRIVER = HERE / "pysph_dam_break_driver.py"

@@ -22,7 +22,6 @@ import json
 import time
 
 import numpy as np
-
 from pysph.base.utils import get_particle_array
 from pysph.examples import dam_break_2d as example
 from pysph.tools.geometry import get_2d_tank

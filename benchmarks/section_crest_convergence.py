@@ -21,11 +21,10 @@ import json
 from pathlib import Path
 
 import numpy as np
-
-from pysph_f.bench.measures import surface_off_hull
-from pysph_f.post.run_view import RunView
 from section_plane_sound import sections_reached
 
+from pysph_f.post.run_view import RunView
+from pysph_f.studies.error_vs_time.measures import surface_off_hull
 
 OFF_HULL = (0.1, 0.25, 0.5)     # distances off the hull's waterline, over T
 

@@ -13,10 +13,10 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
-
-from pysph_f.particles import FLUID
-from pysph_f.post.run_view import RunView
 from section_plane_sound import sections_reached, void_area
+
+from pysph_f.core.particles import FLUID
+from pysph_f.post.run_view import RunView
 
 
 def report(folder: str, sections: list[float]) -> None:

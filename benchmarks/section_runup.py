@@ -28,10 +28,10 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
-
-from pysph_f.particles import BODY, FLUID
-from pysph_f.post.run_view import RunView
 from section_plane_sound import nearest_snapshot, scheme_label, sections_reached
+
+from pysph_f.core.particles import BODY, FLUID
+from pysph_f.post.run_view import RunView
 
 SECTIONS = (0.01, 0.02, 0.04, 0.06, 0.08, 0.10, 0.12)
 FIGURE_SECTIONS = (0.02, 0.04, 0.08)

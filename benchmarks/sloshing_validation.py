@@ -17,7 +17,7 @@ its figures come from `pysph-f plot`; a finished run is not run again. The runs:
 - linear_<L/dx>: the built-in sloshing-linear case (A = 0.005 L, T = 1.3 T1, h = 0.35 L,
   10 periods from rest, two-period ramp) at L/dx = 50, 100, 200: RMS of the wall
   elevations against the linear modal solution and against linear plus second-order
-  theory (pysph_f.second_order_sloshing), over the steady linear amplitude, read from h
+  theory (pysph_f.theory.second_order_sloshing), over the steady linear amplitude, read from h
   and from the gauge's own value at rest; the antisymmetric part against the odd modes,
   the symmetric part against the even ones; the horizontal force against linear theory
   (RMS over RMS); the energy residual.
@@ -53,15 +53,15 @@ import numpy as np
 
 from pysph_f import set_threads
 from pysph_f.cases import load_case
+from pysph_f.core.particles import FLUID
 from pysph_f.io.run_directory import RunDirectory
-from pysph_f.particles import FLUID
+from pysph_f.metrics.signals import moving_average
 from pysph_f.post.neighbours import pairs_within
 from pysph_f.post.run_view import RunView
 from pysph_f.post.sloshing import alternation, runup_events, wall_events
 from pysph_f.progress import ProgressDisplay
 from pysph_f.run import start_run
 from pysph_f.scenes.sloshing import energy_residual, fluid_energy
-from pysph_f.signals import moving_average
 
 SECOND = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
           "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"]

@@ -31,8 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from pysph_f import set_threads
+from pysph_f.core.scheme import Scheme
 from pysph_f.scenes import StandingWave
-from pysph_f.scheme import Scheme
 
 REYNOLDS = 250.0
 

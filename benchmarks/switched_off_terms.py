@@ -50,12 +50,12 @@ import numpy as np
 
 from pysph_f import AbsorbingLayer, set_threads
 from pysph_f.cases import load_case
-from pysph_f.motion import HarmonicMotion
-from pysph_f.particles import BODY, WALL
+from pysph_f.core.motion import HarmonicMotion
+from pysph_f.core.particles import BODY, WALL
+from pysph_f.core.scheme import Scheme
+from pysph_f.core.solver import Solver
 from pysph_f.run import start_run
 from pysph_f.scenes import HydrostaticTank
-from pysph_f.scheme import Scheme
-from pysph_f.solver import Solver
 
 ALL_OFF = dict(alpha=0.0, diffusion="off", reinit="off")
 VARIANTS = {

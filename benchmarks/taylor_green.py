@@ -22,11 +22,10 @@ import sys
 import time
 from pathlib import Path
 
-
 from pysph_f import set_threads
+from pysph_f.core.scheme import Scheme
 from pysph_f.errors import SimulationError
 from pysph_f.scenes import TaylorGreen
-from pysph_f.scheme import Scheme
 
 REYNOLDS = 100.0
 TIMES = (0.2, 0.5, 1.0)

@@ -35,7 +35,7 @@ import sys
 import numpy as np
 
 from pysph_f import set_threads
-from pysph_f.reference import load_reference
+from pysph_f.io.reference import load_reference
 from pysph_f.scenes import DamBreak
 from pysph_f.scenes.dam_break import moving_average, pressure_metrics
 

@@ -4,13 +4,19 @@ The numerics (neighbour search, rates, time stepping) run in a Fortran core with
 OpenMP; this package builds scenes, runs them and reads their output.
 """
 
-from .errors import (CaseError, NonFiniteStateError, ParticleLeftDomainError,
-                     SimulationError, StopRequested, TimeStepCollapseError)
-from .motion import HarmonicMotion, Motion, TabulatedMotion
-from .particles import BODY, FLUID, WALL, ParticleSet
-from .probes import Probe, ProbeSeries
-from .scheme import Scheme
-from .solver import AbsorbingLayer, Domain, Solver, set_threads, threads
+from .core.motion import HarmonicMotion, Motion, TabulatedMotion
+from .core.particles import BODY, FLUID, WALL, ParticleSet
+from .core.probes import Probe, ProbeSeries
+from .core.scheme import Scheme
+from .core.solver import AbsorbingLayer, Domain, Solver, set_threads, threads
+from .errors import (
+                     CaseError,
+                     NonFiniteStateError,
+                     ParticleLeftDomainError,
+                     SimulationError,
+                     StopRequested,
+                     TimeStepCollapseError,
+)
 
 __version__ = "0.1.0"
 

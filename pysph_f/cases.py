@@ -29,12 +29,12 @@ from dataclasses import dataclass
 from importlib.resources.abc import Traversable
 from pathlib import Path
 
-from . import input_files
+from .core.scheme import Scheme
 from .errors import CaseError
+from .io import user_files
 from .io.h5part import FIELDS, REQUIRED_FIELDS
 from .scenes.base import Scene
 from .scenes.checks import excerpt
-from .scheme import Scheme
 
 SECTIONS = ("case", "scene", "scheme", "run", "output")
 #: snapshots of a run whose [output] interval is not given
@@ -155,9 +155,9 @@ def _case_text(spec) -> tuple[str, str, str, Path | None]:
     if spec in builtin and not (exists and os.path.isfile(spec)):
         return builtin[spec].read_text(), spec, f"built-in case {spec}", None
     if spec.endswith(".toml") or exists:
-        text = input_files.read_text(spec, "case file", input_files.CASE_BYTES)
-        return text, Path(spec).stem, input_files.shown(spec), Path(spec)
-    raise CaseError(input_files.shown(spec), "not a built-in case ("
+        text = user_files.read_text(spec, "case file", user_files.CASE_BYTES)
+        return text, Path(spec).stem, user_files.shown(spec), Path(spec)
+    raise CaseError(user_files.shown(spec), "not a built-in case ("
                     + (", ".join(builtin) or "none found") + ") nor a .toml file")
 
 

@@ -76,7 +76,7 @@ class ProgressDisplay:
 
 
 class SweepProgress:
-    """Progress of a parameter sweep (pysph_f.sweep): points finished, running and
+    """Progress of a parameter sweep (pysph_f.studies.sweep): points finished, running and
     failed, and the time left at the rate the points of this session finished
     (points found finished on disk count as done but not in the rate)."""
 

@@ -6,7 +6,7 @@ rho0, radius 0.05 m) at 0.25 m from the wall and 0.25 m above the bed. The sound
 the tank in W / c0 = 0.045 s (c0 = 10 sqrt(g D) = 22 m/s). The walls reflect all of it and the free surface all of it (with the sign turned), so without a layer
 the sound stays in the tank but for what the artificial viscosity takes.
 
-The reference is the impedance of the layer (pysph_f.solver.AbsorbingLayer.matched): a
+The reference is the impedance of the layer (pysph_f.core.solver.AbsorbingLayer.matched): a
 layer whose mean rate times its width is c0 presents the water's own impedance rho0 c0
 to sound longer than itself, so a wave that reaches it is taken up, not reflected; a
 shorter wave meets a slow rise in damping and is taken up on its way in and out. The
@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 
 from pysph_f import AbsorbingLayer, CaseError, Probe, Scheme, Solver
-from pysph_f.particles import FLUID
+from pysph_f.core.particles import FLUID
 from pysph_f.scenes import HydrostaticTank
 
 WIDTH, DEPTH, DX = 1.0, 0.5, 0.02

@@ -27,16 +27,23 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+from hypothesis import HealthCheck, given, settings, strategies as st
 
-from pysph_f import CaseError, Scheme, run_size
+from pysph_f import CaseError, Scheme
 from pysph_f.cases import OutputSettings, RunSettings, load_case
-from pysph_f.cli import LINE_LIMIT, main
+from pysph_f.cli.commands import LINE_LIMIT, main
+from pysph_f.core import limits
 from pysph_f.io.toml_writer import toml_value
-from pysph_f.run import restart_run, start_run
-from pysph_f.scenes import DamBreak, HydrostaticTank, SloshingTank
-from pysph_f.scenes import base, dam_break, hydrostatic, sloshing
+from pysph_f.run import restart_run, size as run_size, start_run
+from pysph_f.scenes import (
+    DamBreak,
+    HydrostaticTank,
+    SloshingTank,
+    base,
+    dam_break,
+    hydrostatic,
+    sloshing,
+)
 
 GENERATED: Counter = Counter()
 CLASSES = ("numbers", "size", "files", "overwrite")
@@ -322,7 +329,7 @@ MEMORY, DISK = 4e9, 1e9  # the machine the refusals below are sized for
 
 @pytest.fixture
 def small_machine(monkeypatch):
-    monkeypatch.setattr(run_size, "physical_memory", lambda: MEMORY)
+    monkeypatch.setattr(limits, "physical_memory", lambda: MEMORY)
     monkeypatch.setattr(run_size, "free_disk", lambda path: DISK)
 
 

@@ -4,15 +4,14 @@ The timings themselves belong to `pysph-f bench`, not to these tests."""
 import json
 
 import numpy as np
-
-from pysph_f.bench.measures import MEASURES, run_measure
-from pysph_f.bench.pareto import pareto_optimal
-from pysph_f.bench.presets import PRESETS, VARIANTS
-from pysph_f.bench.sweep import COLUMNS, read_rows, summarise, write_report
-from pysph_f.bench.worker import main as worker_main
-from pysph_f.scheme import Scheme
-
 from cli_helpers import pysph_f
+
+from pysph_f.core.scheme import Scheme
+from pysph_f.studies.error_vs_time.measures import MEASURES, run_measure
+from pysph_f.studies.error_vs_time.pareto import pareto_optimal
+from pysph_f.studies.error_vs_time.presets import PRESETS, VARIANTS
+from pysph_f.studies.error_vs_time.runner import COLUMNS, read_rows, summarise, write_report
+from pysph_f.studies.error_vs_time.worker import main as worker_main
 
 
 def test_pareto_front_keeps_only_unbeaten_runs():
@@ -163,8 +162,8 @@ def test_bench_command_line_refuses_bad_threads(tmp_path):
 
 
 def test_converged_references_cover_what_the_measures_read():
-    from pysph_f.bench.measures import CONVERGED_FRONT, CONVERGED_P1
-    from pysph_f.reference import load_reference, reference_header
+    from pysph_f.io.reference import load_reference, reference_header
+    from pysph_f.studies.error_vs_time.measures import CONVERGED_FRONT, CONVERGED_P1
 
     front = load_reference(CONVERGED_FRONT)
     assert front[0, 0] == 0.0 and abs(front[0, 1] - 1.0) < 0.01   # the column's face
@@ -176,8 +175,8 @@ def test_converged_references_cover_what_the_measures_read():
 
 
 def test_the_dtmb_reference_covers_the_measures_sections():
-    from pysph_f.bench.measures import CONVERGED_DTMB_CREST, DTMB_SECTIONS
-    from pysph_f.reference import load_reference, reference_header
+    from pysph_f.io.reference import load_reference, reference_header
+    from pysph_f.studies.error_vs_time.measures import CONVERGED_DTMB_CREST, DTMB_SECTIONS
 
     crest = load_reference(CONVERGED_DTMB_CREST)
     assert crest[0, 0] < DTMB_SECTIONS[0] and crest[-1, 0] >= DTMB_SECTIONS[-1] - 1e-3
@@ -188,8 +187,8 @@ def test_the_dtmb_reference_covers_the_measures_sections():
 
 
 def test_the_wigley_reference_covers_the_measures_sections():
-    from pysph_f.bench.measures import CONVERGED_WIGLEY_SURFACE, WIGLEY_SECTIONS
-    from pysph_f.reference import load_reference, reference_header
+    from pysph_f.io.reference import load_reference, reference_header
+    from pysph_f.studies.error_vs_time.measures import CONVERGED_WIGLEY_SURFACE, WIGLEY_SECTIONS
 
     reference = load_reference(CONVERGED_WIGLEY_SURFACE)
     assert reference.shape[1] == 5

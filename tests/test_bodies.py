@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 
 from pysph_f import CaseError
-from pysph_f.motion import HarmonicMotion
-from pysph_f.particles import BODY, ParticleSet
-from pysph_f.probes import Probe
-from pysph_f.scenes.building import walls
+from pysph_f.core.motion import HarmonicMotion
+from pysph_f.core.particles import BODY, ParticleSet
+from pysph_f.core.probes import Probe
+from pysph_f.core.solver import Solver
+from pysph_f.geometry.particle_sets import walls
 from pysph_f.scenes.ship_section import ShipSection
-from pysph_f.solver import Solver
 
 PADDLE_X = 0.7          # [m], the paddle's face, between the hull and the far wall
 SWAY = HarmonicMotion.sway(amplitude=0.01, period=0.2, ramp_time=0.05)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from pysph_f import CaseError, set_threads
+from pysph_f.core.solver import Solver
 from pysph_f.scenes import DamBreak
-from pysph_f.solver import Solver
 
 
 @pytest.fixture(autouse=True)

@@ -8,17 +8,16 @@ the limit at half that value the centre holds the limit instead. Each test also 
 the scheme without the limit, which must break it, so a limit that did nothing would
 not pass."""
 
-import numpy as np
 import pytest
 from rotating_square import run_rotating_square
 
 from pysph_f import set_threads
 from pysph_f.cases import load_case
+from pysph_f.core.particles import FLUID, WALL
+from pysph_f.core.scheme import WATER_CAVITATION_PRESSURE, Scheme
+from pysph_f.core.solver import Solver
 from pysph_f.errors import CaseError
-from pysph_f.particles import FLUID, WALL
 from pysph_f.scenes import HydrostaticTank
-from pysph_f.scheme import WATER_CAVITATION_PRESSURE, Scheme
-from pysph_f.solver import Solver
 
 #: the water in the tank is stretched by 2 % in density: Tait gives -9.3 kPa (c0 22 m/s)
 STRETCH = 0.98

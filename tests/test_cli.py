@@ -8,7 +8,6 @@ import subprocess
 
 import h5py
 import pytest
-
 from cli_helpers import TINY, pysph_f
 
 BAD_FILES = {

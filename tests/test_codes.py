@@ -7,13 +7,21 @@ import numpy as np
 import pytest
 
 from pysph_f import _codes, _core
-from pysph_f import motion, probes
-from pysph_f.deforming_section import LAW_SECTION
+from pysph_f.core import motion, probes
+from pysph_f.core.particles import INT_FIELDS, KIND_NAMES, REAL_FIELDS
+from pysph_f.core.scheme import (
+    DIFFUSION_FORMS,
+    KERNEL_SUPPORT,
+    KERNELS,
+    REINIT_FORMS,
+    SHIFTING_FORMS,
+    TENSILE_CONTROLS,
+    VISCOUS_FORMS,
+    WALL_CONDITIONS,
+)
 from pysph_f.errors import STATUS_ERRORS, STATUS_STOP_REQUESTED
-from pysph_f.particles import INT_FIELDS, KIND_NAMES, REAL_FIELDS
+from pysph_f.geometry.deforming_section import LAW_SECTION
 from pysph_f.scenes import HydrostaticTank
-from pysph_f.scheme import (DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS, SHIFTING_FORMS,
-                            TENSILE_CONTROLS, VISCOUS_FORMS, WALL_CONDITIONS)
 
 
 def group(prefix: str, exclude: tuple[str, ...] = ()) -> dict[str, int]:

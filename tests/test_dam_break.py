@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 
 from pysph_f import CaseError
-from pysph_f.particles import FLUID, WALL
-from pysph_f.reference import load_reference
+from pysph_f.core.particles import FLUID, WALL
+from pysph_f.core.scheme import Scheme
+from pysph_f.io.reference import load_reference
 from pysph_f.scenes import DamBreak, MartinMoyce
-from pysph_f.scheme import Scheme
 from pysph_f.scenes.dam_break import front_error, impact_time, moving_average, pressure_metrics
 
 MM_FRONT = "dambreak_front_MM1952_n2-2_a2.25in_table2.csv"
@@ -161,8 +161,8 @@ def test_martin_moyce_front_converges_to_the_converged_run():
     the RMS relative difference in Z (Z <= 3.5) is below 5 % at a/dx = 20 (H/dx = 40) and
     at most 0.6 times its value at a/dx = 10: the front converges at about first order or
     better. The difference from the experiments is a separate matter (see above)."""
-    from pysph_f.bench.measures import run_measure
-    from pysph_f.scheme import Scheme
+    from pysph_f.core.scheme import Scheme
+    from pysph_f.studies.error_vs_time.measures import run_measure
 
     coarse = run_measure("front", 20, Scheme())["error"]
     fine = run_measure("front", 40, Scheme())["error"]

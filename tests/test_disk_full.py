@@ -9,12 +9,11 @@ import sys
 import numpy as np
 import pytest
 
-from pysph_f import run_size
 from pysph_f.cases import load_case
 from pysph_f.cli import main
 from pysph_f.io import RunDirectory
 from pysph_f.io.h5part import step_count
-from pysph_f.run import restart_run, start_run
+from pysph_f.run import restart_run, size as run_size, start_run
 
 TANK = ["scene.resolution=10", "run.t_end=0.5", "output.interval=0.05"]
 
@@ -70,9 +69,9 @@ def test_full_disk_is_one_line_on_the_command_line(tmp_path, monkeypatch, capsys
 
 WRITE_UNTIL_FULL = """
 import sys
-from pysph_f import run_size, set_threads
+from pysph_f import set_threads
 from pysph_f.cases import load_case
-from pysph_f.run import start_run
+from pysph_f.run import size as run_size, start_run
 set_threads(1)
 run_size.free_disk = lambda path: 1e12
 case = load_case("hydrostatic", ["scene.resolution=20", "run.t_end=2.0",

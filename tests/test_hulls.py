@@ -1,4 +1,4 @@
-"""Hull descriptions for the 2D+t ship sections (pysph_f.hulls): the half-breadth and
+"""Hull descriptions for the 2D+t ship sections (pysph_f.geometry.hulls): the half-breadth and
 its derivatives in xi (the deforming section's velocity and acceleration) against the
 analytic hulls, and the DTMB 5415 offsets against the independent waterline cut of the
 same STL (cases/reference, both with their source headers)."""
@@ -9,9 +9,16 @@ import numpy as np
 import pytest
 
 from pysph_f.errors import CaseError
-from pysph_f.hulls import (DTMB5415_DRAFT, DTMB5415_LPP, DTMB5415_SECTIONS, DTMB5415_WATERLINE,
-                           OffsetsHull, WedgeBow, WigleyHull)
-from pysph_f.reference import load_reference
+from pysph_f.geometry.hulls import (
+    DTMB5415_DRAFT,
+    DTMB5415_LPP,
+    DTMB5415_SECTIONS,
+    DTMB5415_WATERLINE,
+    OffsetsHull,
+    WedgeBow,
+    WigleyHull,
+)
+from pysph_f.io.reference import load_reference
 
 
 def test_wigley_volume_is_the_analytic_one():

@@ -7,8 +7,8 @@ free-surface level within 0.5 dx of where it started.
 
 import pytest
 
+from pysph_f.core.scheme import Scheme
 from pysph_f.scenes import HydrostaticTank
-from pysph_f.scheme import Scheme
 
 
 def run_tank(resolution, t_star, scheme=None):

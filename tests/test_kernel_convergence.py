@@ -30,7 +30,7 @@ import numpy as np
 import pytest
 
 from pysph_f import _core
-from pysph_f.scheme import KERNEL_SUPPORT, KERNELS
+from pysph_f.core.scheme import KERNEL_SUPPORT, KERNELS
 
 RESOLUTIONS = (20, 40, 80, 160)
 H_RATIO = {"wendland_c2": 1.5, "cubic_spline": 1.5, "quintic_spline": 1.2}

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pysph_f import _core
-from pysph_f.scheme import KERNEL_SUPPORT, KERNELS
+from pysph_f.core.scheme import KERNEL_SUPPORT, KERNELS
 
 H = 0.37
 

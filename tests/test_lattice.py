@@ -1,4 +1,4 @@
-"""The scene lattices (pysph_f.lattice): a fitted block fills its box exactly, with
+"""The scene lattices (pysph_f.geometry.lattice): a fitted block fills its box exactly, with
 the wall gap of a half spacing on every side, whatever the box's size over dx, and
 the scenes built on it hold the water they say.
 
@@ -7,7 +7,7 @@ Reference: the box itself (its edges and its area)."""
 import numpy as np
 import pytest
 
-from pysph_f.lattice import block, fitted_block
+from pysph_f.geometry.lattice import block, fitted_block
 from pysph_f.scenes.dam_break import DamBreak
 from pysph_f.scenes.hydrostatic import HydrostaticTank
 from pysph_f.scenes.sloshing import SloshingTank

@@ -1,12 +1,12 @@
-"""Linear sloshing theory of a 2D rectangular tank (pysph_f.linear_sloshing) against the
+"""Linear sloshing theory of a 2D rectangular tank (pysph_f.theory.linear_sloshing) against the
 reference frequencies in cases/reference/ and closed-form solutions of linear potential theory
 (Faltinsen & Timokha 2009, Sloshing, ch. 5)."""
 
 import numpy as np
 import pytest
 
-from pysph_f.linear_sloshing import LinearSloshing, natural_frequency, natural_period
-from pysph_f.reference import load_reference
+from pysph_f.io.reference import load_reference
+from pysph_f.theory.linear_sloshing import LinearSloshing, natural_frequency, natural_period
 
 G = 9.81
 BREADTH = 1.0

@@ -29,12 +29,12 @@ import numpy as np
 import pytest
 
 from pysph_f import _core
-from pysph_f.lattice import block
-from pysph_f.particles import ParticleSet, WALL
-from pysph_f.probes import Probe
-from pysph_f.scheme import KERNELS, VISCOUS_STEP_FACTOR, Scheme
-from pysph_f.scenes.building import walls
-from pysph_f.solver import Domain, Solver
+from pysph_f.core.particles import WALL, ParticleSet
+from pysph_f.core.probes import Probe
+from pysph_f.core.scheme import KERNELS, VISCOUS_STEP_FACTOR, Scheme
+from pysph_f.core.solver import Domain, Solver
+from pysph_f.geometry.lattice import block
+from pysph_f.geometry.particle_sets import walls
 
 WIDTH = 1e-3          # L [m]
 NU = 1e-6             # [m^2/s]

@@ -9,9 +9,9 @@ MLS interpolation of a linear field (exact), Shepard of a constant (exact).
 import numpy as np
 import pytest
 
+from pysph_f.core.particles import FLUID, WALL
+from pysph_f.geometry.lattice import block, box_walls
 from pysph_f.io import Snapshot
-from pysph_f.lattice import block, box_walls
-from pysph_f.particles import FLUID, WALL
 from pysph_f.post import Grid, KernelSpec, detect_free_surface, interpolate, vorticity
 from pysph_f.post.neighbours import pairs_within
 

@@ -15,12 +15,18 @@ import pytest
 from matplotlib.image import imread
 
 from pysph_f.cases import load_case
+from pysph_f.core.solver import set_threads, threads
 from pysph_f.post import animation, make_figures
 from pysph_f.post.run_view import RunView
-from pysph_f.post.sloshing import (PANEL_OFFSETS, SETTLING_PERIODS, alternation,
-                                   breaking_threshold, panel_times, runup_events)
+from pysph_f.post.sloshing import (
+    PANEL_OFFSETS,
+    SETTLING_PERIODS,
+    alternation,
+    breaking_threshold,
+    panel_times,
+    runup_events,
+)
 from pysph_f.run import start_run
-from pysph_f.solver import set_threads, threads
 
 PERIOD = 1.3
 FIGURES = ("elevations", "vorticity_panels", "loads", "energy_budget", "linear_theory")

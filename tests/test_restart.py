@@ -12,8 +12,8 @@ import time
 import h5py
 import numpy as np
 import pytest
+from cli_helpers import TINY, popen_pysph_f, pysph_f
 
-from cli_helpers import TINY, pysph_f, popen_pysph_f
 from pysph_f.io import RunDirectory, read_checkpoint
 
 INTERVAL = 0.25

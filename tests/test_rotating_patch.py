@@ -8,8 +8,8 @@ import pytest
 
 from pysph_f import CaseError, set_threads
 from pysph_f.cases import load_case
-from pysph_f.run import start_run
 from pysph_f.io import RunDirectory
+from pysph_f.run import start_run
 from pysph_f.scenes import RotatingPatch
 from pysph_f.scenes.rotating_patch import rotating_square_pressure
 

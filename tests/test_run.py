@@ -9,14 +9,14 @@ import pytest
 
 from pysph_f import FLUID, CaseError, ParticleSet, Scheme
 from pysph_f.cases import Case, OutputSettings, RunSettings, load_case
+from pysph_f.core.probes import Probe
+from pysph_f.core.solver import Domain
+from pysph_f.geometry.lattice import block
 from pysph_f.io import RunDirectory, read_checkpoint
 from pysph_f.io.probe_csv import read_probe_csv
-from pysph_f.lattice import block
 from pysph_f.post import make_figures
-from pysph_f.probes import Probe
 from pysph_f.run import Schedule, restart_run, start_run
 from pysph_f.scenes.base import Scene
-from pysph_f.solver import Domain
 
 TINY_TANK = ["scene.resolution=10"]
 

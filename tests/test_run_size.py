@@ -1,15 +1,15 @@
 """The size of a run, estimated from its parameters before anything is built
-(pysph_f.run_size): the particle count is exact, the disk an upper bound of what a
+(pysph_f.run.size): the particle count is exact, the disk an upper bound of what a
 run writes, and the check refuses what does not fit, naming the key to change."""
 
 import math
 
 import pytest
 
-from pysph_f import CaseError, run_size
+from pysph_f import CaseError
 from pysph_f.cases import builtin_cases, load_case
-from pysph_f.run import start_run
-
+from pysph_f.core import limits
+from pysph_f.run import size as run_size, start_run
 
 #: scenes without a lid: another change of geometry in its place
 LIDLESS = {"hydrostatic": ["scene.width=3.3", "scene.wall_height=1.71"],
@@ -57,5 +57,5 @@ def test_a_run_of_days_is_a_warning():
 
 
 def test_machine_limits_are_known(tmp_path):
-    assert 0 < run_size.physical_memory() < math.inf
+    assert 0 < limits.physical_memory() < math.inf
     assert 0 < run_size.free_disk(tmp_path / "not" / "yet") < math.inf

@@ -1,4 +1,4 @@
-"""Second-order sloshing theory (pysph_f.second_order_sloshing) against the closed-form
+"""Second-order sloshing theory (pysph_f.theory.second_order_sloshing) against the closed-form
 second-order standing wave of Tadjbakhsh & Keller (1960), J. Fluid Mech. 8:442, eq. (27)
 (its deep-water limit is Penney & Price 1952), and against properties any second-order
 response must have."""
@@ -6,8 +6,8 @@ response must have."""
 import numpy as np
 import pytest
 
-from pysph_f.linear_sloshing import LinearSloshing
-from pysph_f.second_order_sloshing import SecondOrderSloshing
+from pysph_f.theory.linear_sloshing import LinearSloshing
+from pysph_f.theory.second_order_sloshing import SecondOrderSloshing
 
 BREADTH = 1.0
 

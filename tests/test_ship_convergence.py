@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from pysph_f import Scheme, set_threads
-from pysph_f.bench.measures import WIGLEY_OFF_HULL, surface_off_hull, wigley_section
+from pysph_f.studies.error_vs_time.measures import surface_off_hull, wigley_section
 
 SECTIONS = (0.04, 0.08, 0.12)      # x / LPP
 TOLERANCE = 0.05                   # the 5 %, as a mean over the sections

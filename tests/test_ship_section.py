@@ -24,11 +24,11 @@ import numpy as np
 import pytest
 
 from pysph_f import CaseError, set_threads
-from pysph_f.deforming_section import DeformingSection
-from pysph_f.hulls import OffsetsHull, WedgeBow, WigleyHull
-from pysph_f.particles import BODY
+from pysph_f.core.particles import BODY
+from pysph_f.geometry.deforming_section import DeformingSection
+from pysph_f.geometry.hulls import OffsetsHull, WedgeBow, WigleyHull
 from pysph_f.scenes.ship_section import ShipSection
-from pysph_f.stress import pressure_noise
+from pysph_f.studies.stability import pressure_noise
 
 
 @pytest.fixture(autouse=True)
@@ -276,9 +276,9 @@ def test_fluid_behind_the_hulls_layers_is_retired_and_counted():
     """A fluid particle behind the centre plane's wall (where the dome's plunge pushes a
     few) is retired at the next step and counted in the summary's figure; the water
     in front of the hull is not touched."""
-    from pysph_f.particles import FLUID, ParticleSet
-    from pysph_f.solver import Solver
-    from pysph_f.summary import run_summary
+    from pysph_f.core.particles import FLUID, ParticleSet
+    from pysph_f.core.solver import Solver
+    from pysph_f.run.summary import run_summary
 
     scene = wedge("deforming", resolution=8, xi_end=0.05)
     particles = scene.particles()
@@ -307,7 +307,7 @@ def test_fluid_past_the_first_body_layer_is_retired():
     b = U t tan(10 degrees). Inside by 2 dx along the normal it is retired (the rule
     before kept fluid until it was behind every layer, 3 dx here); by 0.5 dx, as an
     impact may press fluid past a wall face, it is kept."""
-    from pysph_f.particles import FLUID, ParticleSet
+    from pysph_f.core.particles import FLUID, ParticleSet
 
     scene = wedge("deforming", resolution=8, xi_end=0.15)
     solver = scene.solver()

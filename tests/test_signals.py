@@ -90,7 +90,7 @@ def test_signal_stops_the_run_promptly_and_keeps_its_state(signum, times, gap, u
 #: second SIGTERM that raised there and left the summary at "running"
 WIDENED_GAP = """
 import contextlib, sys, time
-import pysph_f.run as run
+import pysph_f.run.driver as run
 held = run._holding_signals
 
 @contextlib.contextmanager
@@ -126,7 +126,7 @@ def test_a_signal_after_the_cores_stop_is_that_stop_again(second, tmp_path):
 def test_the_core_keeps_the_signal_it_noted_until_the_next_call():
     # a signal noted after the step loop's last look is still honoured by the caller
     from pysph_f import _core
-    from pysph_f.solver import forget_stop_signal, stop_signal_of_last_call
+    from pysph_f.core.solver import forget_stop_signal, stop_signal_of_last_call
 
     _core.arm_stop_signals()
     signal.pthread_kill(threading.main_thread().ident, signal.SIGTERM)   # noted only

@@ -8,19 +8,28 @@ import math
 import numpy as np
 import pytest
 
-from pysph_f import _core
-from pysph_f import (BODY, FLUID, CaseError, Domain, HarmonicMotion, ParticleSet, Scheme, Solver,
-                     TabulatedMotion)
+from pysph_f import (
+    BODY,
+    FLUID,
+    CaseError,
+    Domain,
+    HarmonicMotion,
+    ParticleSet,
+    Scheme,
+    Solver,
+    TabulatedMotion,
+    _core,
+)
 from pysph_f.cases import load_case
-from pysph_f.lattice import block, box_walls
-from pysph_f.particles import BODY as BODY_KIND
-from pysph_f.probes import Probe
+from pysph_f.core.particles import BODY as BODY_KIND
+from pysph_f.core.probes import Probe
+from pysph_f.geometry.lattice import block, box_walls
+from pysph_f.geometry.particle_sets import still_water, walls
+from pysph_f.metrics.signals import fit_damped_oscillation
+from pysph_f.post.sph import KernelSpec, kernel_pairs
 from pysph_f.progress import ProgressDisplay
 from pysph_f.run import start_run
 from pysph_f.scenes import SloshingTank
-from pysph_f.post.sph import KernelSpec, kernel_pairs
-from pysph_f.scenes.building import still_water, walls
-from pysph_f.signals import fit_damped_oscillation
 
 
 def core_motion(motion, times):
@@ -349,7 +358,7 @@ def test_roll_case_runs_and_its_probes_follow_the_tank():
 
 
 def test_damped_oscillation_fit_recovers_frequency_and_decay(rng):
-    """The free-decay fit (pysph_f.signals) on a decaying cosine about a drifting level,
+    """The free-decay fit (pysph_f.metrics.signals) on a decaying cosine about a drifting level,
     with noise: frequency to 1e-4, decay rate to 2 %."""
     t = np.linspace(0.0, 8.0, 1601)
     omega, lam = 4.9, 0.03

@@ -1,4 +1,4 @@
-"""The amplitude dependence of a tank's first-mode frequency (pysph_f.sloshing_backbone,
+"""The amplitude dependence of a tank's first-mode frequency (pysph_f.theory.sloshing_backbone,
 Tadjbakhsh & Keller 1960) and the free-oscillation results a sweep gathers.
 
 References: the deep-water standing wave of Penney & Price (1952), omega = omega_1
@@ -10,9 +10,9 @@ import math
 import numpy as np
 import pytest
 
-from pysph_f.post.sweep import free_oscillation_backbone
+from pysph_f.post.sweep_figures import free_oscillation_backbone
 from pysph_f.scenes import SloshingTank
-from pysph_f.sloshing_backbone import critical_filling, frequency_coefficient, period_shift
+from pysph_f.theory.sloshing_backbone import critical_filling, frequency_coefficient, period_shift
 
 
 def test_deep_water_limit_is_penney_and_price():

@@ -2,10 +2,10 @@
 ``python -m pytest -m slow``). Each test names its reference and its tolerance; the
 full resolution ladder (L/dx = 50, 100, 200) is benchmarks/sloshing_validation.py.
 
-Reference: potential theory of a rectangular tank: linear (pysph_f.linear_sloshing,
+Reference: potential theory of a rectangular tank: linear (pysph_f.theory.linear_sloshing,
 checked against cases/reference/sloshing_linear_natural_frequencies.csv), natural
 periods and the odd modes driven from rest by the tank acceleration the run applied;
-second order (pysph_f.second_order_sloshing, checked against Tadjbakhsh & Keller's
+second order (pysph_f.theory.second_order_sloshing, checked against Tadjbakhsh & Keller's
 standing wave), the even modes those drive.
 The cases use the built-in files' schemes (delta-SPH: h/dx = 2.5 without artificial
 viscosity in sloshing-linear, h/dx = 2 with alpha = 0.01 in the violent sloshing case)
@@ -81,7 +81,7 @@ def test_forced_sway_against_potential_theory(overrides):
     (smoothed over T/20) within 10 % RMS of linear theory's (-M a plus the modes' part;
     second-order theory adds none). The wall elevations, read as wave gauges are (from
     their value on the settled water at t = 0), within 10 % RMS of the steady linear
-    amplitude of potential theory to second order (pysph_f.second_order_sloshing: the
+    amplitude of potential theory to second order (pysph_f.theory.second_order_sloshing: the
     linear odd modes and the even modes they drive, near resonance at h = 0.35 L, where
     2 omega = 0.985 omega_2); their antisymmetric part, (left - right) / 2, within 10 %
     of the odd modes and their symmetric part within 10 % of the even modes. Measured

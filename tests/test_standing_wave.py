@@ -14,9 +14,9 @@ import math
 import numpy as np
 import pytest
 
+from pysph_f.core.scheme import Scheme
 from pysph_f.errors import CaseError
 from pysph_f.scenes import StandingWave
-from pysph_f.scheme import Scheme
 
 REYNOLDS = 250.0
 

@@ -1,4 +1,4 @@
-"""Parameter sweeps on Dask (pysph_f.sweep): the grid and its checks before anything
+"""Parameter sweeps on Dask (pysph_f.studies.sweep): the grid and its checks before anything
 runs, and a LocalCluster of 2 workers running 4 points of a coarse sloshing tank (a
 few tenths of a second each), one of which fails on purpose; running the sweep again
 skips the finished points and continues an interrupted one from its checkpoint."""
@@ -9,9 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from pysph_f import cli
+from pysph_f.cli import commands as cli
 from pysph_f.scenes import DamBreak
-from pysph_f.sweep import Sweep, parse_vary, point_state, read_table
+from pysph_f.studies.sweep import Sweep, parse_vary, point_state, read_table
 
 # L/dx = 27 (the shallowest water, h = 0.3 L, two kernel supports deep), no settling,
 # 0.3 s; T = 0.002 T1 shakes the tank at 8 x 10^5 g: a particle leaves the tank within
@@ -267,7 +267,7 @@ def test_a_running_cluster_takes_the_sweep_by_its_address(tmp_path, capsys):
     each of the 2 points half), and the cluster outlives the sweep."""
     import distributed
 
-    from pysph_f.thread_policy import available_cpus
+    from pysph_f.core.thread_policy import available_cpus
 
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
                                   dashboard_address=":0") as cluster:

@@ -9,9 +9,9 @@ import math
 
 import pytest
 
+from pysph_f.core.scheme import Scheme
 from pysph_f.errors import CaseError
 from pysph_f.scenes import TaylorGreen
-from pysph_f.scheme import Scheme
 
 REYNOLDS = 100.0
 

@@ -11,8 +11,8 @@ import pytest
 from rotating_square import run_rotating_square
 
 from pysph_f import set_threads
+from pysph_f.core.scheme import Scheme
 from pysph_f.errors import CaseError
-from pysph_f.scheme import Scheme
 
 
 @pytest.fixture(autouse=True)

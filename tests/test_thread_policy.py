@@ -1,10 +1,10 @@
 """The core's thread count: fixed, or one thread per core that other processes leave
-free (pysph_f.thread_policy)."""
+free (pysph_f.core.thread_policy)."""
 
 import pytest
 
-from pysph_f import thread_policy
-from pysph_f.thread_policy import FreeCores, ThreadPolicy, threads_for
+from pysph_f.core import thread_policy
+from pysph_f.core.thread_policy import FreeCores, ThreadPolicy, threads_for
 
 
 @pytest.mark.parametrize("free, most, expected", [

@@ -10,11 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pysph_f.core.probes import Probe
+from pysph_f.core.scheme import Scheme
+from pysph_f.core.solver import Solver
 from pysph_f.errors import CaseError
-from pysph_f.probes import Probe
 from pysph_f.scenes import DamBreak
-from pysph_f.scheme import Scheme
-from pysph_f.solver import Solver
 
 #: recorded with the build of commit 2d1ebec (before the viscosity option), gfortran
 #: 12.2, -O3, by inviscid_run(); a different compiler or flags may change the last bits

@@ -134,7 +134,7 @@ contains
     end subroutine prepare_motion
 
     !> Second derivatives of the natural cubic spline through (t, q): the tridiagonal
-    !> system of C2 continuity, solved by the Thomas algorithm (pysph_f.motion mirrors it).
+    !> system of C2 continuity, solved by the Thomas algorithm (pysph_f.core.motion mirrors it).
     pure subroutine natural_spline(t, q, curvature)
         real(wp), intent(in) :: t(:), q(:)
         real(wp), intent(out) :: curvature(:)

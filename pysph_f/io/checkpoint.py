@@ -19,7 +19,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from ..particles import INT_FIELDS, REAL_FIELDS, ParticleSet
+from ..core.particles import INT_FIELDS, REAL_FIELDS, ParticleSet
 from .atomic import replaced_atomically
 
 CLOCK_KEYS = ("t", "step", "steps_since_reinit", "next_probe_time")

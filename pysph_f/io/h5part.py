@@ -38,9 +38,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from ..particles import FLUID, ParticleSet
-from ..probes import KIND_NAMES as PROBE_KIND_NAMES
-from ..probes import ProbeSeries
+from ..core.particles import FLUID, ParticleSet
+from ..core.probes import KIND_NAMES as PROBE_KIND_NAMES, ProbeSeries
 
 FIELDS = ("x", "y", "u", "v", "rho", "p", "m", "id", "kind")
 #: always written: geometry and identity, without which no reader can use a step

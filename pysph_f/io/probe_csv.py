@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..probes import ProbeSeries
+from ..core.probes import ProbeSeries
 from .atomic import write_text_atomically
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from matplotlib.animation import FFMpegWriter, PillowWriter
 
 from ..io.h5part import Snapshot
-from .plots import ParticleFigure, symmetric_limit
+from .drawing import ParticleFigure, symmetric_limit
 from .run_view import RunView
 from .vorticity import vorticity
 

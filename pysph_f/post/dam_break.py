@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..reference import load_reference
+from ..io.reference import load_reference
 from ..scenes.dam_break import P1_LOW_PASS, front_error, moving_average, pressure_metrics
-from .plots import ParticleFigure
+from .drawing import ParticleFigure
 
 SNAPSHOT_TIMES = (1.0, 2.0, 3.0, 5.0, 6.0, 7.0)
 LOW_PASS_WINDOW = P1_LOW_PASS

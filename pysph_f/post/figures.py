@@ -23,9 +23,9 @@ import numpy as np
 from ..io.run_directory import RunDirectory
 from . import dam_break, hydrostatic, rotating_patch, ship_section, sloshing
 from .animation import COLOURS, animate
+from .drawing import ParticleFigure, particle_limits, symmetric_limit, time_axis_label
 from .free_surface import detect_free_surface
 from .interpolation import Grid, interpolate
-from .plots import ParticleFigure, particle_limits, symmetric_limit, time_axis_label
 from .run_view import RunView
 from .vorticity import vorticity
 

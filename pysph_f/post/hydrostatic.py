@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .plots import ParticleFigure
+from .drawing import ParticleFigure
 
 # tolerances of the core's acceptance test (issue 2), drawn as lines
 MAX_SPEED_TOLERANCE = 0.005

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .plots import ParticleFigure
+from .drawing import ParticleFigure
 
 
 def shape(run, folder: Path) -> Path:

@@ -22,8 +22,8 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 
-from ..surface_topology import SurfaceEvent, find_breaking_events
-from .plots import ParticleFigure, symmetric_limit
+from ..metrics.surface_topology import SurfaceEvent, find_breaking_events
+from .drawing import ParticleFigure, symmetric_limit
 from .vorticity import draw_vorticity, vorticity
 
 #: vorticity contours at these fractions of the colour limit (and their negatives)
@@ -46,7 +46,7 @@ def wave_pattern(run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def breaking(run) -> list[SurfaceEvent]:
-    """The breaking events of the run's free surface (pysph_f.surface_topology), from
+    """The breaking events of the run's free surface (pysph_f.metrics.surface_topology), from
     every snapshot (read one at a time, not kept)."""
     scene = run.scene
     grid = scene.surface_grid()
@@ -68,7 +68,7 @@ def breaking_summary(run) -> dict:
     return {"breaking": {"events": events,
                          "found": sorted({event["kind"] for event in events}),
                          "method": "overhangs and trapped air of the free surface on dx "
-                                   "cells (pysph_f.surface_topology)"}}
+                                   "cells (pysph_f.metrics.surface_topology)"}}
 
 
 def profiles(run, folder: Path, pattern=None) -> Path:

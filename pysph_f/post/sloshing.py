@@ -37,9 +37,9 @@ from typing import NamedTuple
 import numpy as np
 
 from ..io.h5part import Snapshot
+from ..metrics.signals import moving_average
 from ..scenes.sloshing import energy_residual
-from ..signals import moving_average
-from .plots import ParticleFigure, particle_limits, symmetric_limit
+from .drawing import ParticleFigure, particle_limits, symmetric_limit
 from .vorticity import draw_vorticity, vorticity
 
 #: the probes whose maxima are the breaking events at the left and right walls

@@ -18,8 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _core
+from ..core.scheme import KERNEL_SUPPORT, KERNELS
 from ..io.h5part import Snapshot
-from ..scheme import KERNEL_SUPPORT, KERNELS
 from .neighbours import Pairs, pairs_within
 
 

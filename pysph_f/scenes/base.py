@@ -11,13 +11,13 @@ import math
 from abc import ABC, abstractmethod
 from typing import ClassVar
 
-from .. import run_size
-from ..motion import Motion
-from ..particles import ParticleSet
-from ..probes import Probe
+from ..core import limits
+from ..core.motion import Motion
+from ..core.particles import ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import AbsorbingLayer, Domain, Solver
 from ..progress import ProgressDisplay
-from ..scheme import Scheme
-from ..solver import AbsorbingLayer, Domain, Solver
 from . import checks
 
 
@@ -95,12 +95,12 @@ class Scene(ABC):
     def key_results(self, times, probes) -> dict:
         """The few numbers that sum up a run of this scene, from its probe series
         (``probes[name]`` sampled at ``times``): the columns a parameter sweep gathers
-        (pysph_f.sweep), name -> value. Names carry their unit or scale."""
+        (pysph_f.studies.sweep), name -> value. Names carry their unit or scale."""
         return {}
 
     def estimated_particles(self) -> float:
         """Particles the scene will build, from its geometry alone (nothing is built):
-        what pysph_f.run_size checks before a run. By default the most that the
+        what pysph_f.run.size checks before a run. By default the most that the
         domain box holds at one particle per dx^2; scenes give their exact count."""
         domain = self.domain()
         return (domain.hi[0] - domain.lo[0]) * (domain.hi[1] - domain.lo[1]) / self.dx**2
@@ -124,7 +124,7 @@ class Scene(ABC):
         interval = self.default_probe_interval if probe_interval is None else \
             checks.number("probe_interval", probe_interval, positive=True, unit="s")
         if particles is None:  # refuse what this machine cannot hold before building it
-            run_size.check_particle_memory(self)
+            limits.check_particle_memory(self)
             particles = self.initial_particles(progress)
         return Solver(particles, self.scheme, self.dx, self.c0, self.domain(),
                       gravity=(0.0, -self.gravity), motion=self.motion(),

@@ -4,7 +4,7 @@ Every check raises :class:`~pysph_f.errors.CaseError` naming the parameter, so t
 scene built from Python fails the way a case file does. The ranges are wide (a
 micrometre to a thousand kilometres): they exist to keep NaN, infinities and numbers
 whose products overflow out of the geometry, not to second-guess a physical set-up;
-what a run would cost is checked by :mod:`pysph_f.run_size` before it starts.
+what a run would cost is checked by :mod:`pysph_f.run.size` before it starts.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ import math
 import numbers
 import operator
 
+from ..core.scheme import Scheme
 from ..errors import CaseError
-from ..scheme import Scheme
 
 #: lengths [m]: tank sizes, depths, probe positions
 LENGTH_MIN, LENGTH_MAX = 1e-6, 1e6

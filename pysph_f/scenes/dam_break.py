@@ -19,17 +19,16 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import run_size
+from ..core.particles import ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import Domain
 from ..errors import CaseError
-from ..lattice import box_walls, fitted_block
-from ..particles import ParticleSet
-from ..probes import Probe
-from ..scheme import Scheme
-from ..signals import moving_average
-from ..solver import Domain
+from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
+from ..geometry.particle_sets import still_water, walls
+from ..metrics.signals import moving_average
 from . import checks
 from .base import Scene
-from .building import still_water, walls
 
 #: the running mean over which P1 is read, in t sqrt(g/H) (the figures, the bench, the
 #: key results): the acoustic ringing of a weakly compressible run is no impact load
@@ -100,8 +99,8 @@ class DamBreak(Scene):
                                                    f"downstream wall (0, {self.tank_height})")
 
     def estimated_particles(self) -> float:
-        return run_size.block_particles(self.column_length, self.column_height, self.dx) \
-            + run_size.box_wall_particles(self.tank_length, self.tank_height, self.dx,
+        return block_particles(self.column_length, self.column_height, self.dx) \
+            + box_wall_particles(self.tank_length, self.tank_height, self.dx,
                                           self.scheme.wall_layers(), top=self.lid)
 
     # --- scales ----------------------------------------------------------------

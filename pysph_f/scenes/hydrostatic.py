@@ -14,16 +14,15 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import run_size
+from ..core.particles import ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import Domain
 from ..errors import CaseError
-from ..lattice import box_walls, fitted_block
-from ..particles import ParticleSet
-from ..probes import Probe
-from ..scheme import Scheme
-from ..solver import Domain
+from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
+from ..geometry.particle_sets import still_water, walls
 from . import checks
 from .base import Scene
-from .building import still_water, walls
 
 
 @dataclass
@@ -68,8 +67,8 @@ class HydrostaticTank(Scene):
             raise CaseError("resolution", "too coarse: the tank is narrower than two kernel supports")
 
     def estimated_particles(self) -> float:
-        return run_size.block_particles(self.width, self.depth, self.dx) \
-            + run_size.box_wall_particles(self.width, self.wall_height, self.dx,
+        return block_particles(self.width, self.depth, self.dx) \
+            + box_wall_particles(self.width, self.wall_height, self.dx,
                                           self.scheme.wall_layers())
 
     @property

@@ -27,13 +27,12 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import run_size
+from ..core.particles import FLUID, ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import Domain
 from ..errors import CaseError
-from ..lattice import block
-from ..particles import FLUID, ParticleSet
-from ..probes import Probe
-from ..scheme import Scheme
-from ..solver import Domain
+from ..geometry.lattice import block, block_particles
 from . import checks
 from .base import Scene
 
@@ -119,7 +118,7 @@ class RotatingPatch(Scene):
                                               self.omega)[0])
 
     def estimated_particles(self) -> float:
-        return run_size.block_particles(self.side, self.side, self.dx)
+        return block_particles(self.side, self.side, self.dx)
 
     def particles(self) -> ParticleSet:
         half = 0.5 * self.side

@@ -1,7 +1,7 @@
 """The 2D+t model of a fast slender ship (Colagrossi & Colicchio; SPEC section 5): a
 transverse plane fixed in space sees the hull pass, and holds at time t the hull's
 section at x = U t behind the forward perpendicular. In that plane the flow is 2D
-and unsteady, around a body whose contour deforms (pysph_f.deforming_section).
+and unsteady, around a body whose contour deforms (pysph_f.geometry.deforming_section).
 
 Coordinates of the solver: x across the plane (the ship's y, 0 at the centre plane,
 a symmetry wall), y up (the ship's z, 0 at the calm waterline). The water fills
@@ -20,20 +20,19 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import run_size
-from ..deforming_section import DeformingSection
+from ..core.motion import TabulatedMotion
+from ..core.particles import BODY, ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import AbsorbingLayer, Domain
 from ..errors import CaseError
-from ..hulls import Hull, OffsetsHull, WedgeBow, WigleyHull
-from ..lattice import box_walls, fitted_block
-from ..motion import TabulatedMotion
-from ..particles import BODY, ParticleSet
-from ..probes import Probe
-from ..scheme import Scheme
-from ..solver import AbsorbingLayer, Domain
-from ..surface_topology import SurfaceGrid, surface_topology
+from ..geometry.deforming_section import DeformingSection
+from ..geometry.hulls import Hull, OffsetsHull, WedgeBow, WigleyHull
+from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
+from ..geometry.particle_sets import still_water, walls
+from ..metrics.surface_topology import SurfaceGrid, surface_topology
 from . import checks
 from .base import Scene
-from .building import still_water, walls
 
 HULLS = ("wedge", "wigley", "dtmb5415")
 
@@ -54,7 +53,7 @@ class ShipSection(Scene):
                   bow wave climbs the side)
     absorbing_width  width [m] of an absorbing layer along the far wall and the bottom,
                   which takes out the sound and the waves that reach them (its rate is
-                  matched to the sound speed: pysph_f.solver.AbsorbingLayer); 0: none,
+                  matched to the sound speed: pysph_f.core.solver.AbsorbingLayer); 0: none,
                   the walls reflect
     resolution    T / dx
     body          "deforming" (the hull section), or "rigid_plate" (the wedge only: a
@@ -197,8 +196,8 @@ class ShipSection(Scene):
         """The particles particles() builds (the body's the law creates are counted by
         particle_capacity), without building them."""
         dx, layers = self.dx, self.scheme.wall_layers()
-        total = run_size.block_particles(self.half_width, self.depth, dx) \
-            + run_size.box_wall_particles(self.half_width, self.depth + self.freeboard, dx,
+        total = block_particles(self.half_width, self.depth, dx) \
+            + box_wall_particles(self.half_width, self.depth + self.freeboard, dx,
                                           layers)
         if not math.isfinite(total):
             return total
@@ -334,7 +333,7 @@ class ShipSection(Scene):
     def crest(self, particles: ParticleSet, t: float) -> tuple[float, float]:
         """The bow wave's crest at time t: y across [m] and height [m] of the highest
         water connected to the bulk (spray and detached drops left out), on dx cells
-        (pysph_f.surface_topology)."""
+        (pysph_f.metrics.surface_topology)."""
         grid = self.surface_grid()
         fluid = particles.fluid
         topology = surface_topology(grid, particles.x[fluid], particles.y[fluid],

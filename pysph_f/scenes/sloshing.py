@@ -4,7 +4,7 @@ paper (Colagrossi & Colicchio, INSEAN).
 A 2D tank of breadth L and height H (closed by a lid) holds water of depth h and moves
 by a prescribed law: sway X(t) = A sin(2 pi t / T), roll theta(t) about a stated axis,
 or a measured history read from a CSV table (t, x, y, theta). The forced motions
-start through a C2 ramp. Linear theory (pysph_f.linear_sloshing) gives the natural
+start through a C2 ramp. Linear theory (pysph_f.theory.linear_sloshing) gives the natural
 periods, T1 = 2 pi / omega_1 with omega_1^2 = (g pi / L) tanh(pi h / L), and the
 response to a small sway; the source paper's case is h = 0.35 L, A = 0.05 L,
 T = 0.945 T1, violent, with breaking at the walls.
@@ -30,21 +30,21 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import input_files, run_size
+from ..core.motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion
+from ..core.particles import BODY, FLUID, ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import Domain, Solver
 from ..errors import CaseError
-from ..lattice import box_walls, fitted_block
-from ..linear_sloshing import LinearSloshing, natural_period
-from ..motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion
-from ..particles import BODY, FLUID, ParticleSet
-from ..probes import Probe
+from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
+from ..geometry.particle_sets import walls
+from ..io import user_files
+from ..metrics.signals import fit_damped_oscillation, moving_average
 from ..progress import ProgressDisplay
-from ..scheme import Scheme
-from ..second_order_sloshing import SecondOrderSloshing
-from ..signals import fit_damped_oscillation, moving_average
-from ..solver import Domain, Solver
+from ..theory.linear_sloshing import LinearSloshing, natural_period
+from ..theory.second_order_sloshing import SecondOrderSloshing
 from . import checks
 from .base import Scene
-from .building import walls
 
 FORCINGS = ("sway", "roll", "table", "none")
 #: velocity resets per natural period while the still water settles
@@ -169,8 +169,8 @@ class SloshingTank(Scene):
             self._table = self._read_table()
 
     def estimated_particles(self) -> float:
-        return run_size.block_particles(self.breadth, self.depth, self.dx) \
-            + run_size.box_wall_particles(self.breadth, self.tank_height, self.dx,
+        return block_particles(self.breadth, self.depth, self.dx) \
+            + box_wall_particles(self.breadth, self.tank_height, self.dx,
                                           self.scheme.wall_layers(), top=self.lid)
 
     def _check_geometry(self) -> None:
@@ -210,7 +210,7 @@ class SloshingTank(Scene):
                                             "(columns t, x, y, theta)")
         # a FIFO, a folder, a binary or oversized file: one line, before CSV reads it
         try:
-            input_files.read_text(self.motion_table, "file", input_files.TABLE_BYTES)
+            user_files.read_text(self.motion_table, "file", user_files.TABLE_BYTES)
         except CaseError as error:
             raise CaseError("motion_table", f"{error.parameter}: {error.reason}") from None
         table = TabulatedMotion.from_csv(Path(self.motion_table), pivot=self.roll_axis,
@@ -466,7 +466,7 @@ class SloshingTank(Scene):
         """Free-surface elevation above the still level at every elevation probe (probe
         name -> series), to compare with the probe minus the depth h: linear theory
         (order 1), or linear theory plus the second-order even modes that the linear
-        solution drives (order 2, pysph_f.second_order_sloshing)."""
+        solution drives (order 2, pysph_f.theory.second_order_sloshing)."""
         if order not in (1, 2):
             raise ValueError(f"order must be 1 or 2, got {order!r}")
         theory, response = self.linear_response(times)
@@ -479,7 +479,7 @@ class SloshingTank(Scene):
 
     def linear_force(self, times: np.ndarray) -> np.ndarray:
         """Linear horizontal force of the fluid on the tank [N/m]: -M a plus the sloshing
-        modes' part (pysph_f.linear_sloshing)."""
+        modes' part (pysph_f.theory.linear_sloshing)."""
         theory, response = self.linear_response(times)
         return theory.horizontal_force_on_tank(response)
 

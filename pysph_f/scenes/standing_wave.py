@@ -35,11 +35,11 @@ from typing import ClassVar
 
 import numpy as np
 
+from ..core.particles import ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import Domain
 from ..errors import CaseError
-from ..particles import ParticleSet
-from ..probes import Probe
-from ..scheme import Scheme
-from ..solver import Domain
 from . import checks
 from .base import Scene
 from .hydrostatic import HydrostaticTank

@@ -24,12 +24,11 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import run_size
-from ..lattice import block
-from ..particles import FLUID, ParticleSet
-from ..probes import Probe
-from ..scheme import Scheme
-from ..solver import Domain
+from ..core.particles import FLUID, ParticleSet
+from ..core.probes import Probe
+from ..core.scheme import Scheme
+from ..core.solver import Domain
+from ..geometry.lattice import block, block_particles
 from . import checks
 from .base import Scene
 
@@ -102,7 +101,7 @@ class TaylorGreen(Scene):
         return np.exp(2.0 * self.decay_rate * np.asarray(t, dtype=float))
 
     def estimated_particles(self) -> float:
-        return run_size.block_particles(self.side, self.side, self.dx)
+        return block_particles(self.side, self.side, self.dx)
 
     def particles(self) -> ParticleSet:
         k = 2.0 * math.pi / self.side

@@ -1,0 +1,1 @@
+"""Studies made of many runs: parameter sweeps, the stability suite, run time against error."""

@@ -1,0 +1,1 @@
+"""Exact and theoretical solutions that the validation compares with: arrays in, arrays out."""
