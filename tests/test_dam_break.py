@@ -133,7 +133,7 @@ def test_wall_pressure_follows_a_published_delta_sph_solution():
     TrixiParticles): on the downstream wall at 6, 30, 60 and 160 mm, the signal low-passed
     over 0.05 in t sqrt(g/H) is within 0.10 of theirs on average over t sqrt(g/H) in [3, 6],
     after the impact's first rise (issue 12). Measured 0.078 / 0.062 / 0.050 / 0.027 at
-    H/dx = 40 and 0.045 / 0.035 / 0.034 / 0.017 at 80 (benchmarks/wall_pressure_profile.py);
+    H/dx = 40 and 0.045 / 0.035 / 0.034 / 0.017 at 80 (validation/dam_break/wall_pressure_profile.py);
     the source's two interleaved curves differ from their own running mean by 0.013 to
     0.020. Broken on purpose, it fails: with the pressure force 20 % weak (p_i + p_j
     scaled by 0.8) at every height (0.227 / 0.239 / 0.216 / 0.115), with p_j - p_i the
@@ -157,7 +157,7 @@ def test_wall_pressure_follows_a_published_delta_sph_solution():
 
 def test_martin_moyce_front_converges_to_the_converged_run():
     """Numerical error of the front, against our converged run (cases/reference/
-    converged_front_martin_moyce.csv, a/dx = 80, made by benchmarks/converged_references.py):
+    converged_front_martin_moyce.csv, a/dx = 80, made by validation/converged_references.py):
     the RMS relative difference in Z (Z <= 3.5) is below 5 % at a/dx = 20 (H/dx = 40) and
     at most 0.6 times its value at a/dx = 10: the front converges at about first order or
     better. The difference from the experiments is a separate matter (see above)."""

@@ -13,7 +13,7 @@ times the side's displacement, the log singularity of a wall moving into still w
 Measured (2026-12-24), T/dx 20 against 40 at x/LPP 0.04 / 0.08 / 0.12: the surface
 0.25 T off 1.8 / 2.0 / 1.9 % apart, 0.5 T off 1.8 / 6.1 / 1.4 %. In the runs to x/LPP
 0.2, T/dx 40 against 80 differs by 2.0 % and 1.2 % on average
-(benchmarks/reference_output/ship_section/crest_convergence.txt). With the contour's
+(validation/ship_2dt/reference_output/crest_convergence.txt). With the contour's
 velocity zeroed (b_t = 0 in the section's table) the water is not pushed out: the
 surface 0.25 T off falls to -0.002 to -0.021 T, 16 to 48 % apart, and the test fails.
 """

@@ -1,6 +1,6 @@
 """Validation of the sloshing tank against potential theory (slow: minutes each; run with
 ``python -m pytest -m slow``). Each test names its reference and its tolerance; the
-full resolution ladder (L/dx = 50, 100, 200) is benchmarks/sloshing_validation.py.
+full resolution ladder (L/dx = 50, 100, 200) is validation/sloshing/sloshing_validation.py.
 
 Reference: potential theory of a rectangular tank: linear (pysph_f.theory.linear_sloshing,
 checked against cases/reference/sloshing_linear_natural_frequencies.csv), natural
@@ -60,12 +60,12 @@ SECOND_TANK = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2"
                "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"]
 
 
-#: measured (benchmarks/reference_output/sloshing_validation.txt): issue 10's tolerances
+#: measured (validation/sloshing/reference_output/sloshing_validation.txt): issue 10's tolerances
 #: are not met in the shallower tank, and a pass must be noticed (strict)
 NOT_MET_H020 = ("issue 10 not met at h = 0.2 L, L/dx = 100: force 0.105 RMS of linear "
                 "theory's, energy residual 3.6 % of the tank's work (0.106 and 1.4 % at "
                 "h/dx = 2; both met at L/dx = 200: 0.047 and 0.39 %, "
-                "benchmarks/sloshing_validation.py)")
+                "validation/sloshing/sloshing_validation.py)")
 
 
 @pytest.mark.parametrize("overrides", [

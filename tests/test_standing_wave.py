@@ -4,7 +4,7 @@ exp(-4 nu k^2 t) for its kinetic energy (../shared/refdata/
 standing_wave_viscous_decay_analytic.csv), and the exact linear wave of section 349
 (StandingWave.exact_linear_decay), which at Re = 250 decays as 0.893 nu would. The
 viscosity a run has is read from the decay of its energy peaks
-(StandingWave.measured_viscosity); benchmarks/standing_wave_viscosity.py gives the
+(StandingWave.measured_viscosity); validation/viscous_flows/standing_wave_viscosity.py gives the
 table at H/dx = 20, 40 and 80."""
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ stretch the Lagrangian lattice exponentially (rate 2 pi U / L): without shifting
 breaks into lines along the outflow axes within t U / L of about 0.2, and on the
 stretched lattice the SPH divergence is biased, so the particles' volume sum shrinks
 and the mean pressure climbs (by a drift that falls steeply with h/dx: the lattice
-quadrature error; benchmarks/taylor_green.py).
+quadrature error; validation/viscous_flows/taylor_green.py).
 """
 
 from __future__ import annotations

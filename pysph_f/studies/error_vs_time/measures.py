@@ -50,7 +50,7 @@ experiment is reported beside it.
   kinetic energy's relative error beside it. It is where particle shifting and the
   laminar viscosity are scored. There is no experiment: no offset.
 
-The references are files in cases/reference made by benchmarks/converged_references.py.
+The references are files in cases/reference made by validation/converged_references.py.
 """
 
 from __future__ import annotations
@@ -86,7 +86,7 @@ SHIP_PLANE = {"half_width": 0.8, "depth": 0.8, "absorbing_width": 0.2}   # DTMB 
 WIGLEY_SECTIONS = (0.04, 0.08, 0.12, 0.16, 0.2)
 WIGLEY_HULL = {"hull": "wigley", "draft": 0.2, "freeboard": 0.4}
 WIGLEY_OFF_HULL = (0.25, 0.5)   # distances of the surface scored off the waterline, over T
-TAYLOR_GREEN_REYNOLDS = 100.0   # U L / nu, as benchmarks/taylor_green.py
+TAYLOR_GREEN_REYNOLDS = 100.0   # U L / nu, as validation/viscous_flows/taylor_green.py
 
 
 @dataclass(frozen=True)

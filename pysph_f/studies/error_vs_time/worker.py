@@ -36,7 +36,7 @@ def main(argv=None) -> int:
         result = {"status": f"invalid: {error}"}
     except FileNotFoundError as error:
         result = {"status": f"no reference ({error}); make it with "
-                            f"benchmarks/converged_references.py"}
+                            f"validation/converged_references.py"}
     print(json.dumps({key: _plain(value) for key, value in result.items()}))
     return 0
 
