@@ -33,6 +33,7 @@ from .core.scheme import Scheme
 from .errors import CaseError
 from .io import user_files
 from .io.h5part import FIELDS, REQUIRED_FIELDS
+from .io.run_directory import RunDirectory
 from .scenes.base import Scene
 from .scenes.checks import excerpt
 
@@ -186,6 +187,15 @@ def load_case(spec: str, overrides: list[str] = ()) -> Case:
     case = case_from_document(document, name)
     case.source = source
     return case
+
+
+def recorded_case(run_folder) -> Case:
+    """The case a run folder's snapshots record (every parameter, resolved when the run
+    started), validated and built again: for scripts that study finished runs with the
+    scene's own methods. Post-processing reads the recorded numbers instead."""
+    directory = run_folder if isinstance(run_folder, RunDirectory) else RunDirectory(run_folder)
+    document = directory.metadata()["case"]
+    return case_from_document(document, document["case"]["name"])
 
 
 # --- --set overrides -----------------------------------------------------------------

@@ -1,5 +1,21 @@
+"""The test layers: a test's folder is its marker, so that one layer runs alone
+(``pytest -m unit``, ``-m integration``, ``-m validation``); the long validation runs
+carry ``slow`` as well and are left out of the default suite (``pytest -m slow`` runs
+them)."""
+
+from pathlib import Path
+
 import numpy as np
 import pytest
+
+LAYERS = ("unit", "integration", "validation")
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        layer = Path(str(item.fspath)).parent.name
+        if layer in LAYERS:
+            item.add_marker(getattr(pytest.mark, layer))
 
 
 @pytest.fixture

@@ -18,7 +18,7 @@ from pysph_f.scenes import DamBreak
 
 #: recorded with the build of commit 2d1ebec (before the viscosity option), gfortran
 #: 12.2, -O3, by inviscid_run(); a different compiler or flags may change the last bits
-REFERENCE = Path(__file__).parent / "data" / "inviscid_before_viscosity.npz"
+REFERENCE = Path(__file__).parent.parent / "data" / "inviscid_before_viscosity.npz"
 FIELDS = ("x", "y", "u", "v", "rho", "p")
 
 
