@@ -12,10 +12,11 @@ if get_option('native_arch')
 endif
 
 # Meson does not track cpp #include for gfortran (its depfiles are disabled there),
-# so the two files that include templates are compiled from copies that depend on
+# so the files that include templates are compiled from copies that depend on
 # the templates: editing a template rebuilds them.
 core_templates = files(
   'fortran/core/sph_kernel_functions.inc',
+  'fortran/core/sph_stencil_pairs.inc',
   'fortran/core/sph_rates_kernel_passes.inc',
   'fortran/core/sph_rates_loop.inc',
   'fortran/core/sph_rates_loop_set.inc',
@@ -25,7 +26,9 @@ core_templates = files(
   'fortran/core/sph_rates_dispatch_set.inc',
 )
 templated_sources = []
-foreach name : ['sph_kernels.F90', 'sph_rates.F90']
+foreach name : ['sph_kernels.F90', 'sph_rates.F90', 'sph_density_filter.F90',
+                'sph_probes.F90', 'sph_free_surface.F90', 'sph_shifting.F90',
+                'sph_diagnostics.F90', 'sph_timing.F90']
   templated_sources += custom_target(name,
     input: 'fortran/core' / name,
     output: name,
@@ -45,15 +48,9 @@ core_sources = templated_sources + files(
   'fortran/core/sph_section.f90',
   'fortran/core/sph_motion.f90',
   'fortran/core/sph_loads.f90',
-  'fortran/core/sph_density_filter.f90',
-  'fortran/core/sph_probes.f90',
-  'fortran/core/sph_free_surface.f90',
-  'fortran/core/sph_shifting.f90',
   'fortran/core/sph_absorbing_layer.f90',
   'fortran/core/sph_integrator.f90',
   'fortran/core/sph_facade.f90',
-  'fortran/core/sph_diagnostics.f90',
-  'fortran/core/sph_timing.f90',
 )
 core_includes = include_directories('fortran/core')
 

@@ -44,22 +44,10 @@
             sum_ry = 0.0_wp
             sum_uw = 0.0_wp
             sum_vw = 0.0_wp
-            ! particles of one cell are consecutive: their stencil is computed once
-            if (cells%cell_of(i) /= segments_cell) then
-                segments_cell = cells%cell_of(i)
-                call neighbour_segments(cells, segments_cell, n_segments, first, last, &
-                                        shift_x, shift_y)
-            end if
-            do s = 1, n_segments
-                ! dry cells add nothing: a wall far from the water costs no pair work
-                if (state%fluid_before(last(s) + 1) == state%fluid_before(first(s))) cycle
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    dx = sx - state%x(j)          ! x_w - x_f
-                    dy = sy - state%y(j)
-                    r2 = dx * dx + dy * dy
-                    if (r2 >= support2) cycle
+            ! dx, dy: x_w - x_f
+#define STENCIL_CACHED
+#define STENCIL_SKIP_DRY
+#include "sph_stencil_pairs.inc"
                     w = KERNEL_SHAPE(sqrt(r2) * h_inv) * state%fluid_weight(j)
                     sum_w = sum_w + w
                     sum_pw = sum_pw + state%p(j) * w
@@ -133,19 +121,9 @@
             m22 = 0.0_wp
             bx = 0.0_wp
             by = 0.0_wp
-            if (cells%cell_of(i) /= segments_cell) then
-                segments_cell = cells%cell_of(i)
-                call neighbour_segments(cells, segments_cell, n_segments, first, last, &
-                                        shift_x, shift_y)
-            end if
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    dx = sx - state%x(j)
-                    dy = sy - state%y(j)
-                    r2 = dx * dx + dy * dy
-                    if (r2 >= support2 .or. j == i) cycle
+#define STENCIL_CACHED
+#include "sph_stencil_pairs.inc"
+                    if (j == i) cycle
                     f = KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * state%volume(j) &
                         * state%fluid_weight(j)
                     ! grad W = f (dx, dy), x_j - x_i = -(dx, dy); M is symmetric

@@ -217,20 +217,14 @@
                 grad_x_i = grad_rho_x(i)
                 grad_y_i = grad_rho_y(i)
 #endif
-                ! particles of one cell are consecutive: their stencil is computed once
-                if (cells%cell_of(i) /= segments_cell) then
-                    segments_cell = cells%cell_of(i)
-                    call neighbour_segments(cells, segments_cell, n_segments, first, last, &
-                                            shift_x, shift_y)
-                end if
-                do s = 1, n_segments
-                    sx = xi - shift_x(s)
-                    sy = yi - shift_y(s)
-                    do j = first(s), last(s)
-                        dx = sx - x(j)          ! x_i - x_j
-                        dy = sy - y(j)
-                        r2 = dx * dx + dy * dy
-                        if (r2 >= support2 .or. j == i) cycle
+                ! over the explicit-shape arrays; dx, dy: x_i - x_j
+#define STENCIL_X x
+#define STENCIL_Y y
+#define STENCIL_XI xi
+#define STENCIL_YI yi
+#define STENCIL_CACHED
+#include "sph_stencil_pairs.inc"
+                        if (j == i) cycle
                         f = gradient_norm * KERNEL_GRADIENT_SHAPE(sqrt(r2) * h_inv) * volume(j)
                         gx = f * dx                   ! V_j grad_i W_ij
                         gy = f * dy

@@ -93,7 +93,7 @@ contains
         integer :: k, i, j, s, n_segments, nearest_wall
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, support2, coefficient, w_dx, sx, sy, ddx, ddy, r2, r, f, weight
+        real(wp) :: h, support2, coefficient, w_dx, sx, sy, dx, dy, r2, r, f, weight
         real(wp) :: move_x, move_y, nearest_lambda, nearest_wall_r2, nx, ny, norm, along
         logical :: in_corner
 
@@ -104,7 +104,7 @@ contains
         !$omp parallel do default(none) schedule(static) &
         !$omp shared(state, cells, scheme, h, support2, coefficient, w_dx) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y, sx, sy) &
-        !$omp private(ddx, ddy, r2, r, f, weight, move_x, move_y, nearest_lambda) &
+        !$omp private(dx, dy, r2, r, f, weight, move_x, move_y, nearest_lambda) &
         !$omp private(nearest_wall, nearest_wall_r2, in_corner, nx, ny, norm, along)
         do k = 1, state%n_fluid
             i = state%fluid_index(k)
@@ -114,22 +114,14 @@ contains
             nearest_wall = 0
             nearest_wall_r2 = huge(1.0_wp)
             in_corner = .false.
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    ddx = sx - state%x(j)
-                    ddy = sy - state%y(j)
-                    r2 = ddx * ddx + ddy * ddy
-                    if (r2 >= support2 .or. j == i) cycle
+#include "sph_stencil_pairs.inc"
+                    if (j == i) cycle
                     r = sqrt(r2)
                     f = kernel_gradient_factor(scheme%kernel, r, h) &
                         * lattice_volume(state, scheme, j)
                     weight = 1.0_wp + SHIFT_R * (kernel_value(scheme%kernel, r, h) / w_dx)**SHIFT_N
-                    move_x = move_x + weight * f * ddx
-                    move_y = move_y + weight * f * ddy
+                    move_x = move_x + weight * f * dx
+                    move_y = move_y + weight * f * dy
                     nearest_lambda = min(nearest_lambda, state%real_scratch(j))
                     if (state%kind(j) /= KIND_FLUID) then
                         if (nearest_wall > 0) in_corner = in_corner .or. &

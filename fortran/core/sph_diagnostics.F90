@@ -24,7 +24,7 @@ contains
         real(wp), allocatable :: xs(:), ys(:)
         integer :: i, j, s, n, n_segments, a, b
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
-        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS), dx, dy
+        real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS), dx, dy, r2, support2
 
         n = size(x)
         call allocate_cell_list(cells, n, radius, box_lo, box_hi, periodic, status)
@@ -37,18 +37,17 @@ contains
         if (status /= 0) return
         xs = xs(cells%order)
         ys = ys(cells%order)
+        support2 = radius * radius
         counts = 0
         index_sums = 0.0_wp
         do i = 1, n
             a = cells%order(i)
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                do j = first(s), last(s)
+            ! rounded as the brute-force references are, so that the census is exact
+#define STENCIL_X xs
+#define STENCIL_Y ys
+#define STENCIL_SHIFT_LAST
+#include "sph_stencil_pairs.inc"
                     if (j == i) cycle
-                    dx = xs(i) - xs(j) - shift_x(s)
-                    dy = ys(i) - ys(j) - shift_y(s)
-                    if (dx * dx + dy * dy >= radius * radius) cycle
                     b = cells%order(j)
                     counts(a) = counts(a) + 1
                     index_sums(a) = index_sums(a) + real(b, wp)
@@ -71,6 +70,7 @@ contains
         integer :: i, j, s, n, n_segments, a
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS), dx, dy, r2, f, radius
+        real(wp) :: support2
 
         n = size(x)
         radius = kernel_support_factor(kernel) * h
@@ -85,6 +85,7 @@ contains
         xs = xs(cells%order)
         ys = ys(cells%order)
         vs = volume(cells%order)
+        support2 = radius * radius
         do i = 1, n
             a = cells%order(i)
             gradient_x(a) = 0.0_wp
@@ -93,14 +94,12 @@ contains
             m12(a) = 0.0_wp
             m21(a) = 0.0_wp
             m22(a) = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                do j = first(s), last(s)
-                    dx = xs(i) - xs(j) - shift_x(s)
-                    dy = ys(i) - ys(j) - shift_y(s)
-                    r2 = dx * dx + dy * dy
-                    if (j == i .or. r2 >= radius * radius) cycle
+            ! rounded as in count_neighbours
+#define STENCIL_X xs
+#define STENCIL_Y ys
+#define STENCIL_SHIFT_LAST
+#include "sph_stencil_pairs.inc"
+                    if (j == i) cycle
                     f = kernel_gradient_factor(kernel, sqrt(r2), h) * vs(j)
                     gradient_x(a) = gradient_x(a) + f * dx
                     gradient_y(a) = gradient_y(a) + f * dy

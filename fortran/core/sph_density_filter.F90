@@ -37,16 +37,7 @@ contains
             a = 0.0_wp
             sum_mw = 0.0_wp
             sum_vw = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    dx = sx - state%x(j)
-                    dy = sy - state%y(j)
-                    r2 = dx * dx + dy * dy
-                    if (r2 >= support2) cycle
+#include "sph_stencil_pairs.inc"
                     w = kernel_value(scheme%kernel, sqrt(r2), h) * state%fluid_weight(j)
                     vw = w * state%m(j) / state%rho(j)
                     sum_mw = sum_mw + state%m(j) * w
@@ -87,20 +78,15 @@ contains
         real(wp) function mls_density(i, beta) result(rho)
             integer, intent(in) :: i
             real(wp), intent(in) :: beta(3)
-            integer :: j_, s_, n_seg
-            integer :: first_(MAX_SEGMENTS), last_(MAX_SEGMENTS)
-            real(wp) :: shift_x_(MAX_SEGMENTS), shift_y_(MAX_SEGMENTS), ddx, ddy, rr2, ww
+            ! its own loop variables, hiding the host's: called inside the parallel
+            ! loop, it might see the host's originals, not the thread's private copies
+            integer :: j, s, n_segments
+            integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
+            real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS), sx, sy, dx, dy, r2, w
             rho = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_seg, first_, last_, &
-                                    shift_x_, shift_y_)
-            do s_ = 1, n_seg
-                do j_ = first_(s_), last_(s_)
-                    ddx = state%x(i) - shift_x_(s_) - state%x(j_)
-                    ddy = state%y(i) - shift_y_(s_) - state%y(j_)
-                    rr2 = ddx * ddx + ddy * ddy
-                    if (rr2 >= support2) cycle
-                    ww = kernel_value(scheme%kernel, sqrt(rr2), h) * state%fluid_weight(j_)
-                    rho = rho + state%m(j_) * ww * (beta(1) + beta(2) * ddx + beta(3) * ddy)
+#include "sph_stencil_pairs.inc"
+                    w = kernel_value(scheme%kernel, sqrt(r2), h) * state%fluid_weight(j)
+                    rho = rho + state%m(j) * w * (beta(1) + beta(2) * dx + beta(3) * dy)
                 end do
             end do
         end function mls_density

@@ -95,20 +95,9 @@ contains
             i = state%fluid_index(k)
             gx = 0.0_wp
             gy = 0.0_wp
-            ! particles of one cell are consecutive: their stencil is computed once
-            if (cells%cell_of(i) /= segments_cell) then
-                segments_cell = cells%cell_of(i)
-                call neighbour_segments(cells, segments_cell, n_segments, first, last, &
-                                        shift_x, shift_y)
-            end if
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    dx = sx - state%x(j)
-                    dy = sy - state%y(j)
-                    r2 = dx * dx + dy * dy
-                    if (r2 >= support2 .or. j == i) cycle
+#define STENCIL_CACHED
+#include "sph_stencil_pairs.inc"
+                    if (j == i) cycle
                     t = max(1.0_wp - 0.5_wp * sqrt(r2) / h, 0.0_wp)
                     f = norm * t**3
                     gx = gx + f * dx

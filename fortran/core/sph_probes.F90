@@ -212,26 +212,23 @@ contains
         integer :: j, s, n_segments, cell
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: support2, dx, dy, r2, vw
+        real(wp) :: support2, sx, sy, dx, dy, r2, vw
 
         sum_pw = 0.0_wp
         sum_vw = 0.0_wp
         cell = cell_of_point(cells, px, py)
         if (cell == 0) return
         support2 = (kernel_support_factor(scheme%kernel) * scheme%h)**2
-        call neighbour_segments(cells, cell, n_segments, first, last, shift_x, shift_y)
-        do s = 1, n_segments
-            do j = first(s), last(s)
-                dx = px - shift_x(s) - state%x(j)
-                dy = py - shift_y(s) - state%y(j)
-                r2 = dx * dx + dy * dy
-                if (r2 >= support2) cycle
-                vw = kernel_value(scheme%kernel, sqrt(r2), scheme%h) * state%volume(j) &
-                    * state%fluid_weight(j)
-                sum_pw = sum_pw + state%p(j) * vw
-                sum_vw = sum_vw + vw
+#define STENCIL_XI px
+#define STENCIL_YI py
+#define STENCIL_CELL cell
+#include "sph_stencil_pairs.inc"
+                    vw = kernel_value(scheme%kernel, sqrt(r2), scheme%h) * state%volume(j) &
+                        * state%fluid_weight(j)
+                    sum_pw = sum_pw + state%p(j) * vw
+                    sum_vw = sum_vw + vw
+                end do
             end do
-        end do
     end subroutine kernel_sums
 
     real(wp) function shepard_pressure(state, cells, scheme, px, py)

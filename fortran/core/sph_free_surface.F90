@@ -33,7 +33,7 @@ contains
         integer :: k, i, j, s, n_segments
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: h, support2, sx, sy, ddx, ddy, r2, f, gx, gy, sum_gx, sum_gy
+        real(wp) :: h, support2, sx, sy, dx, dy, r2, f, gx, gy, sum_gx, sum_gy
         real(wp) :: b11, b12, b21, b22, trace, gap, det
 
         ! boundary particles count as inside
@@ -46,7 +46,7 @@ contains
         support2 = (kernel_support_factor(scheme%kernel) * h)**2
         !$omp parallel do default(none) schedule(static) shared(state, cells, scheme, h, support2) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y, sx, sy) &
-        !$omp private(ddx, ddy, r2, f, gx, gy, sum_gx, sum_gy, b11, b12, b21, b22, trace, gap, det)
+        !$omp private(dx, dy, r2, f, gx, gy, sum_gx, sum_gy, b11, b12, b21, b22, trace, gap, det)
         do k = 1, state%n_fluid
             i = state%fluid_index(k)
             sum_gx = 0.0_wp
@@ -55,28 +55,20 @@ contains
             b12 = 0.0_wp
             b21 = 0.0_wp
             b22 = 0.0_wp
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    ddx = sx - state%x(j)
-                    ddy = sy - state%y(j)
-                    r2 = ddx * ddx + ddy * ddy
-                    if (r2 >= support2 .or. j == i) cycle
+#include "sph_stencil_pairs.inc"
+                    if (j == i) cycle
                     ! grad_i W_ij = F (x_i - x_j)
                     f = kernel_gradient_factor(scheme%kernel, sqrt(r2), h) &
                         * lattice_volume(state, scheme, j)
-                    gx = f * ddx
-                    gy = f * ddy
+                    gx = f * dx
+                    gy = f * dy
                     sum_gx = sum_gx + gx
                     sum_gy = sum_gy + gy
                     ! B = sum (x_j - x_i) (x) grad_i W_ij V_j
-                    b11 = b11 - ddx * gx
-                    b12 = b12 - ddx * gy
-                    b21 = b21 - ddy * gx
-                    b22 = b22 - ddy * gy
+                    b11 = b11 - dx * gx
+                    b12 = b12 - dx * gy
+                    b21 = b21 - dy * gx
+                    b22 = b22 - dy * gy
                 end do
             end do
             trace = 0.5_wp * (b11 + b22)
@@ -105,26 +97,18 @@ contains
         integer :: k, i, j, s, n_segments
         integer :: first(MAX_SEGMENTS), last(MAX_SEGMENTS)
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
-        real(wp) :: support2, sx, sy, ddx, ddy, nearest_lambda
+        real(wp) :: support2, sx, sy, dx, dy, r2, nearest_lambda
 
         call surface_measure(state, cells, scheme)
         support2 = (kernel_support_factor(scheme%kernel) * scheme%h)**2
         !$omp parallel do default(none) schedule(static) shared(state, cells, support2) &
         !$omp private(k, i, j, s, n_segments, first, last, shift_x, shift_y, sx, sy) &
-        !$omp private(ddx, ddy, nearest_lambda)
+        !$omp private(dx, dy, r2, nearest_lambda)
         do k = 1, state%n_fluid
             i = state%fluid_index(k)
             nearest_lambda = state%real_scratch(i)
-            call neighbour_segments(cells, cells%cell_of(i), n_segments, first, last, &
-                                    shift_x, shift_y)
-            do s = 1, n_segments
-                sx = state%x(i) - shift_x(s)
-                sy = state%y(i) - shift_y(s)
-                do j = first(s), last(s)
-                    ddx = sx - state%x(j)
-                    ddy = sy - state%y(j)
-                    if (ddx * ddx + ddy * ddy < support2) &
-                        nearest_lambda = min(nearest_lambda, state%real_scratch(j))
+#include "sph_stencil_pairs.inc"
+                    nearest_lambda = min(nearest_lambda, state%real_scratch(j))
                 end do
             end do
             state%bulk(i) = merge(1, 0, nearest_lambda >= LAMBDA_BULK)
