@@ -9,14 +9,8 @@ from .core.particles import BODY, FLUID, WALL, ParticleSet
 from .core.probes import Probe, ProbeSeries
 from .core.scheme import Scheme
 from .core.solver import AbsorbingLayer, Domain, Solver, set_threads, threads
-from .errors import (
-                     CaseError,
-                     NonFiniteStateError,
-                     ParticleLeftDomainError,
-                     SimulationError,
-                     StopRequested,
-                     TimeStepCollapseError,
-)
+from .errors import (CaseError, NonFiniteStateError, ParticleLeftDomainError, SimulationError,
+                     StopRequested, TimeStepCollapseError)
 
 __version__ = "0.1.0"
 

@@ -22,7 +22,7 @@
 !> part along the nearest boundary particle's face, and none in a corner or where the
 !> free surface meets the wall. The wall's gap to the fluid is set by the wall
 !> pressure, and a shift that also set it fought the pressure: a perturbed still tank
-!> gained kinetic energy without end (issue 13 notes); shifted up along the wall, the
+!> gained kinetic energy without end; shifted up along the wall, the
 !> contact line climbed it and the tank blew up.
 module sph_shifting
     use sph_kinds, only: wp

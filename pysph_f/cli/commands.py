@@ -23,7 +23,7 @@ import sys
 from pathlib import Path
 
 from .. import __version__
-from ..cases import load_case
+from ..cases import load_case, recorded_case
 from ..core.solver import set_threads
 from ..core.thread_policy import available_cpus
 from ..errors import CaseError
@@ -221,15 +221,23 @@ def _run_directory(path: Path) -> RunDirectory:
     return directory
 
 
+def _scene_record(run_folder) -> dict:
+    """The scene's record of a run (what its figures need); for a run written before runs
+    kept it, rebuilt from the run's recorded case."""
+    directory = run_folder if isinstance(run_folder, RunDirectory) else RunDirectory(run_folder)
+    record = directory.metadata().get("scene_record")
+    return record if record is not None else recorded_case(directory).scene.recorded_values()
+
+
 def _command_plot(args) -> int:
+    from ..io.sweep_files import SWEEP_FILE
     from ..post.figures import make_figures
     from ..run.driver import record_figures
-    from ..studies.sweep import SWEEP_FILE
 
     if os.path.lexists(args.directory / SWEEP_FILE):
         from ..post.sweep_figures import sweep_figures
 
-        for path in sweep_figures(args.directory):
+        for path in sweep_figures(args.directory, record_of=_scene_record):
             print(path)
         return EXIT_OK
     directory = _run_directory(args.directory)
@@ -237,7 +245,8 @@ def _command_plot(args) -> int:
         raise CaseError(user_files.shown(directory.figures), "is not a folder: the figures "
                                                               "go there")
     try:
-        figures = make_figures(directory, with_animation=args.animation)
+        figures = make_figures(directory, with_animation=args.animation,
+                               record=_scene_record(directory))
     except (OSError, KeyError) as error:  # damage HDF5 finds only when it reads the data
         raise CaseError(user_files.shown(directory.snapshots),
                         f"cannot be read to the end ({user_files.first_line(error)})") from None
@@ -251,7 +260,8 @@ def _command_info(args) -> int:
     directory = _run_directory(args.directory)
     if not os.path.lexists(directory.summary_file):
         raise CaseError(user_files.shown(directory.path), "holds no run (no summary.json)")
-    run_folder_checks.check_summary(directory, snapshots=run_folder_checks.check_snapshots(directory.snapshots))
+    run_folder_checks.check_summary(
+        directory, snapshots=run_folder_checks.check_snapshots(directory.snapshots))
     if os.path.lexists(directory.checkpoint):  # what --restart would continue from
         run_folder_checks.check_checkpoint(directory.checkpoint)
     try:

@@ -13,6 +13,7 @@ same formulas as the core (fortran/core/sph_motion.f90); tests hold them togethe
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -257,3 +258,30 @@ class TabulatedMotion(Motion):
         ddq[before | after] = 0.0
         shape = t.shape + (3,)
         return q.reshape(shape), dq.reshape(shape), ddq.reshape(shape)
+
+
+def motion_record(motion: Motion) -> dict | None:
+    """A rigid law as JSON values, for the run's metadata (motion_from_record builds it
+    again); None for a law it does not cover (a deforming section)."""
+    if isinstance(motion, (HarmonicMotion, TabulatedMotion)):
+        law = "harmonic" if isinstance(motion, HarmonicMotion) else "table"
+        return {"law": law, **{f.name: _as_lists(getattr(motion, f.name))
+                               for f in dataclasses.fields(motion)}}
+    if type(motion) is Motion:
+        return {"law": "none"}
+    return None
+
+
+def motion_from_record(record: dict) -> Motion:
+    """The law that motion_record wrote."""
+    values = {key: _as_tuples(value) for key, value in record.items() if key != "law"}
+    laws = {"none": Motion, "harmonic": HarmonicMotion, "table": TabulatedMotion}
+    return laws[record["law"]](**values)
+
+
+def _as_lists(value):
+    return [_as_lists(item) for item in value] if isinstance(value, tuple) else value
+
+
+def _as_tuples(value):
+    return tuple(_as_tuples(item) for item in value) if isinstance(value, list) else value

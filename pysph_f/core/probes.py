@@ -28,7 +28,7 @@ WALL_WORK = _codes.PROBE_WALL_WORK
 
 #: kinds whose value comes from the fluid's momentum balance (sph_loads.f90)
 LOAD_PROBE_KINDS = {LOAD_X, LOAD_Y, LOAD_MOMENT, BODY_POWER, WORK}
-#: kinds that read the energy budget's time integrals (sph_probes.f90, probes_track_energy)
+#: kinds that read the energy budget's time integrals (sph_probes.F90, probes_track_energy)
 BUDGET_PROBE_KINDS = {WORK, VISCOUS_DISSIPATION, DIFFUSIVE_DISSIPATION, WALL_WORK}
 #: kind code -> name, as stored with each probe series
 KIND_NAMES = {PRESSURE: "pressure", ELEVATION: "elevation", MAX_X: "front",

@@ -21,16 +21,8 @@ from ..errors import STATUS_ERRORS, STATUS_STOP_REQUESTED, CaseError, StopReques
 from .motion import Motion
 from .particles import BODY, INT_FIELDS, REAL_FIELDS, WALL, ParticleSet
 from .probes import BUDGET_PROBE_KINDS, LOAD_PROBE_KINDS, Probe, ProbeSeries
-from .scheme import (
-    DIFFUSION_FORMS,
-    KERNELS,
-    REINIT_FORMS,
-    SHIFTING_FORMS,
-    TENSILE_CONTROLS,
-    VISCOUS_FORMS,
-    WALL_CONDITIONS,
-    Scheme,
-)
+from .scheme import (DIFFUSION_FORMS, KERNELS, REINIT_FORMS, SHIFTING_FORMS, TENSILE_CONTROLS,
+                     VISCOUS_FORMS, WALL_CONDITIONS, Scheme)
 from .thread_policy import ThreadPolicy, available_cpus
 
 #: the energy budget's time integrals kept by the core (run_clock_t%budget)

@@ -5,7 +5,7 @@ Every step of the core passes a handful of OpenMP barriers, each a few hundred
 microseconds of work apart. A thread that shares its core with another process waits
 for the scheduler's next time slice (milliseconds) at each of them, so the whole team
 runs at the speed of its slowest thread: on 2 cores beside one busy process, 2 threads
-ran 2.9 times slower than 1 (issue 11, benchmarks/busy_machine.py). So unless the
+ran 2.9 times slower than 1 (benchmarks/busy_machine.py). So unless the
 user fixes the count (``set_threads``, ``--threads`` or OMP_NUM_THREADS), each call to
 the core runs on as many threads as there are cores that others left free over the
 last interval, measured from the kernel's CPU accounting (/proc/stat) less this

@@ -1,1 +1,2 @@
-"""Particle generation and body shapes: lattices, still water and walls, hulls, deforming sections."""
+"""Particle generation and body shapes: lattices, still water and walls, hulls, deforming
+sections."""

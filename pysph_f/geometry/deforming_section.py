@@ -1,4 +1,4 @@
-"""The deforming-section body law of the 2D+t model (issue 14): a hull section whose
+"""The deforming-section body law of the 2D+t model: a hull section whose
 contour changes in time, evaluated by the core at every sub-step
 (fortran/core/sph_section.f90 has the law; this module builds its table).
 

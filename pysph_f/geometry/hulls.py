@@ -1,4 +1,4 @@
-"""Hull descriptions for the 2D+t model of a slender ship (issue 14).
+"""Hull descriptions for the 2D+t model of a slender ship.
 
 A ship of length LPP moves at speed U; a transverse plane fixed in space holds at time
 t the hull section at xi = U t / LPP behind the forward perpendicular. Each hull gives
@@ -14,6 +14,7 @@ distance from the centre plane, 0 where the plane holds no hull.
 
 from __future__ import annotations
 
+import functools
 import math
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
@@ -164,6 +165,8 @@ class OffsetsHull(Hull):
             raise CaseError("breadths", "half-breadths must be finite and >= 0")
         for name, value in (("xi_stations", xi), ("z_levels", z), ("breadths", b),
                             ("keel_depths", keel)):
+            value = value.copy()
+            value.setflags(write=False)     # a hull is shared (dtmb5415 is built once)
             object.__setattr__(self, name, value)
         object.__setattr__(self, "_keel_curvature", natural_spline_curvature(xi, keel))
         object.__setattr__(self, "_level_splines",
@@ -197,9 +200,10 @@ class OffsetsHull(Hull):
 
     @classmethod
     def dtmb5415(cls, lpp: float = INSEAN_2340_LPP) -> "OffsetsHull":
-        """DTMB 5415, forward half, scaled to length lpp (default INSEAN model 2340)."""
-        return cls.from_table(load_reference(DTMB5415_SECTIONS), DTMB5415_LPP,
-                              DTMB5415_DRAFT, lpp)
+        """DTMB 5415, forward half, scaled to length lpp (default INSEAN model 2340).
+        Built once per length: its level splines take tens of milliseconds, and a scene
+        asks for its hull at every derived quantity."""
+        return _dtmb5415(float(lpp))
 
     @property
     def xi_max(self) -> float:
@@ -272,3 +276,25 @@ class OffsetsHull(Hull):
         q, dq, ddq = natural_spline(self.xi_stations, self.keel_depths, self._keel_curvature,
                                     np.array([xi]))
         return float(q[0]), float(dq[0]), float(ddq[0])
+
+
+#: the hulls a ship section can name
+HULLS = ("wedge", "wigley", "dtmb5415")
+
+
+def hull_of(name: str, half_angle: float = 10.0, draft: float = 0.2) -> Hull:
+    """The hull a 2D+t case names: the wedge bow (its half-angle [degrees] and draft
+    [m]), the Wigley hull (its draft) or DTMB 5415 (INSEAN model 2340, its own draft)."""
+    if name == "wedge":
+        return WedgeBow(half_angle=half_angle, draft=draft)
+    if name == "wigley":
+        return WigleyHull(draft=draft)
+    if name == "dtmb5415":
+        return OffsetsHull.dtmb5415()
+    raise CaseError("hull", f"{name!r} is not one of {', '.join(HULLS)}")
+
+
+@functools.lru_cache(maxsize=8)
+def _dtmb5415(lpp: float) -> OffsetsHull:
+    return OffsetsHull.from_table(load_reference(DTMB5415_SECTIONS), DTMB5415_LPP,
+                                  DTMB5415_DRAFT, lpp)

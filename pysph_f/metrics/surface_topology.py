@@ -317,10 +317,44 @@ def find_breaking_events(snapshots: Iterable[tuple[float, np.ndarray, np.ndarray
                          solid_at: Callable[[float], np.ndarray]) -> list[SurfaceEvent]:
     """snapshots: (time, fluid y, fluid z) in time order; solid_at(t): the solid
     cells of the grid at time t."""
-    times, topologies, atmosphere = [], [], None
+    detector = BreakingDetector(grid, solid_at)
     for time, y, z in snapshots:
-        topology = surface_topology(grid, y, z, solid_at(time), atmosphere)
-        atmosphere = topology.atmosphere
-        times.append(time)
-        topologies.append(replace(topology, atmosphere=None))   # one mask kept, not all
-    return breaking_events(times, topologies, grid.dx)
+        detector.observe(time, y, z)
+    return detector.events()
+
+
+class BreakingDetector:
+    """find_breaking_events one snapshot at a time, as a run writes them: ``observe``
+    each snapshot's fluid in time order, ``events`` at any time gives those found so
+    far."""
+
+    def __init__(self, grid: SurfaceGrid, solid_at: Callable[[float], np.ndarray]):
+        self.grid = grid
+        self.solid_at = solid_at
+        self.times: list[float] = []
+        self.topologies: list[SurfaceTopology] = []
+        self.atmosphere = None
+
+    def observe(self, time: float, y: np.ndarray, z: np.ndarray) -> None:
+        topology = surface_topology(self.grid, y, z, self.solid_at(time), self.atmosphere)
+        self.atmosphere = topology.atmosphere
+        self.times.append(time)
+        self.topologies.append(replace(topology, atmosphere=None))   # one mask kept, not all
+
+    def events(self) -> list[SurfaceEvent]:
+        return breaking_events(self.times, self.topologies, self.grid.dx)
+
+
+def surface_profile(y: np.ndarray, z: np.ndarray, dx: float, half_width: float,
+                    bins: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """zeta(y) across a transverse plane [0, half_width]: the highest fluid particle's
+    centre plus dx/2 in dx-wide columns (NaN where a column holds no fluid), from the
+    fluid's positions (y across, z up); returns the columns' centres and zeta."""
+    if bins is None:
+        bins = np.arange(0.0, half_width + 0.5 * dx, dx)
+    column = np.digitize(y, bins) - 1
+    top = np.full(len(bins) - 1, -np.inf)
+    inside = (column >= 0) & (column < len(top))
+    np.maximum.at(top, column[inside], z[inside])
+    top = np.where(np.isfinite(top), top + 0.5 * dx, np.nan)
+    return 0.5 * (bins[1:] + bins[:-1]), top

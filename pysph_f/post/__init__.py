@@ -1,6 +1,7 @@
 """Post-processing of run files: free surface, vorticity, grid interpolation, figures.
 
-Everything here reads the files a run wrote (pysph_f.io), never a solver.
+Everything here reads the files a run wrote (pysph_f.io) and the numbers it recorded;
+it never touches a solver nor builds a scene.
 """
 
 from .animation import animate

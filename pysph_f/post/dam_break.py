@@ -10,8 +10,8 @@
                              (centred running mean over 0.05 in t sqrt(g/H)), with
                              Buchner (2002) P1
 
-Experiments come from the copies in cases/reference; the scene is rebuilt from the
-recorded case (run_view.py).
+Experiments come from the copies in cases/reference; the scene's sizes from its record
+in the run's metadata (run_view.py).
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from ..io.reference import load_reference
-from ..scenes.dam_break import P1_LOW_PASS, front_error, moving_average, pressure_metrics
+from ..metrics.dam_break import P1_LOW_PASS, front_error, front_series, pressure_metrics
+from ..metrics.signals import moving_average
 from .drawing import ParticleFigure
 
 SNAPSHOT_TIMES = (1.0, 2.0, 3.0, 5.0, 6.0, 7.0)
@@ -35,8 +36,13 @@ HEIGHT_REFERENCE = "dambreak_height_MM1952_n2-2_a2.25in_table6.csv"
 PRESSURE_REFERENCE = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"
 
 
+def pressure_star(scene, pressure: np.ndarray) -> np.ndarray:
+    """p / (rho g H) of a dam break's record."""
+    return pressure / (scene.rho0 * scene.gravity * scene.column_height)
+
+
 def snapshots(run, folder: Path) -> Path | None:
-    scene = run.scene
+    scene = run.record
     t_star = np.asarray(run.times) / scene.time_scale
     wanted = [t for t in SNAPSHOT_TIMES if t <= t_star.max() + 0.05]
     if not wanted:
@@ -49,7 +55,7 @@ def snapshots(run, folder: Path) -> Path | None:
     collection = None
     for ax, index in zip(axes.flat, indices):
         snapshot = run.snapshot(index)
-        collection = figure.particles(ax, snapshot, scene.pressure_star(snapshot["p"]), run.dx,
+        collection = figure.particles(ax, snapshot, pressure_star(scene, snapshot["p"]), run.dx,
                                       cmap="jet", vmin=0.0, vmax=1.0)
         ax.set_xlim(-0.1 * scene.column_height, scene.tank_length + 0.1 * scene.column_height)
         ax.set_ylim(-0.1 * scene.column_height, 1.5 * scene.column_height)
@@ -62,9 +68,9 @@ def snapshots(run, folder: Path) -> Path | None:
 
 
 def front(run, folder: Path) -> Path:
-    scene = run.scene
+    scene = run.record
     probes = run.probes
-    T, Z = scene.front_series(probes.times, probes["front"])
+    T, Z = front_series(probes.times, probes["front"], scene.column_length, scene.gravity)
     figure = ParticleFigure(11.0, 4.2)
     ax_front, ax_height = figure.subplots(1, 2)[0]
     ax_front.plot(T, Z, color="tab:blue", label=f"pysph_f, H/dx = {scene.resolution}")
@@ -98,7 +104,7 @@ def front(run, folder: Path) -> Path:
 
 
 def wall_pressure(run, folder: Path) -> Path | None:
-    scene = run.scene
+    scene = run.record
     if not scene.pressure_probes:
         return None
     probes = run.probes
@@ -107,8 +113,8 @@ def wall_pressure(run, folder: Path) -> Path | None:
     order = np.argsort(reference[:, 0], kind="stable")
     figure = ParticleFigure(11.0, 4.2 * len(scene.pressure_probes))
     axes = figure.subplots(len(scene.pressure_probes), 1, sharex=True)[:, 0]
-    for ax, y in zip(axes, scene.pressure_probes):
-        p_star = scene.pressure_star(probes[scene.probe_name(y)])
+    for ax, (name, y) in zip(axes, scene.pressure_probes.items()):
+        p_star = pressure_star(scene, probes[name])
         smooth = moving_average(t_star, p_star, LOW_PASS_WINDOW)
         metrics = pressure_metrics(t_star, p_star, reference, window=LOW_PASS_WINDOW)
         ax.plot(t_star, p_star, color="tab:blue", lw=0.4, alpha=0.4, label="raw")

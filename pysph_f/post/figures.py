@@ -156,9 +156,11 @@ GENERIC_FIGURES = {"particles_pressure": (particles_pressure, {"p"}),
                    "energy": (energy, set())}
 
 
-def make_figures(directory: RunDirectory | str, with_animation: bool = False) -> list[Path]:
-    """Write the run's figures into its figures/ folder; returns their paths."""
-    run = RunView(directory)
+def make_figures(directory: RunDirectory | str, with_animation: bool = False,
+                 record: dict | None = None) -> list[Path]:
+    """Write the run's figures into its figures/ folder; returns their paths.
+    ``record``: the scene's record, for a run that did not keep it (RunView)."""
+    run = RunView(directory, record)
     folder = run.directory.figures
     folder.mkdir(exist_ok=True)
     written = set(run.snapshot(-1).fields)

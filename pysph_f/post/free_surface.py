@@ -24,15 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..io.h5part import Snapshot
-from .sph import (
-    KernelSpec,
-    moment_matrix,
-    particle_pairs,
-    renormalisation,
-    renormalised_gradient,
-    smallest_eigenvalue,
-    volumes,
-)
+from .sph import (KernelSpec, moment_matrix, particle_pairs, renormalisation,
+                  renormalised_gradient, smallest_eigenvalue, volumes)
 
 SURFACE_LAMBDA = 0.2
 INTERIOR_LAMBDA = 0.75

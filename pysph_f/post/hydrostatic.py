@@ -4,11 +4,11 @@
                             with the exact line and the error
     equilibrium.png         from every snapshot: max |u| / sqrt(gH), the pressure error
                             and the mean free-surface level, with the tolerances of the
-                            core's acceptance test (tests/test_hydrostatic.py)
+                            core's acceptance test (tests/validation/test_hydrostatic.py)
     probes.png              bed pressure over its exact value and the surface elevation
                             over H, in place of the generic probe plot
 
-The exact values come from the scene rebuilt from the recorded case (run_view.py).
+The tank's sizes come from its record in the run's metadata (run_view.py).
 """
 
 from __future__ import annotations
@@ -17,22 +17,24 @@ from pathlib import Path
 
 import numpy as np
 
+from ..metrics import still_water
 from .drawing import ParticleFigure
 
-# tolerances of the core's acceptance test (issue 2), drawn as lines
+# tolerances of the still-water acceptance test, drawn as lines
 MAX_SPEED_TOLERANCE = 0.005
 PRESSURE_ERROR_TOLERANCE = 0.01
 LEVEL_TOLERANCE_DX = 0.5
 
 
 def pressure_vs_depth(run, folder: Path) -> Path:
-    tank = run.scene
+    tank = run.record
     snapshot = run.snapshot(-1)
-    scale = tank.scheme.rho0 * tank.gravity * tank.depth
+    scale = tank.rho0 * tank.gravity * tank.depth
     fluid = snapshot.fluid
     depth = 1.0 - snapshot["y"][fluid] / tank.depth       # (H - y) / H
     p_star = snapshot["p"][fluid] / scale
-    error = tank.pressure_error(snapshot.particle_set())
+    error = still_water.pressure_error(snapshot["y"][fluid], snapshot["p"][fluid], tank.rho0,
+                                       tank.gravity, tank.depth)
 
     figure = ParticleFigure(9.0, 4.2)
     ax_profile, ax_error = figure.subplots(1, 2, sharey=True)[0]
@@ -57,14 +59,15 @@ def pressure_vs_depth(run, folder: Path) -> Path:
 
 
 def equilibrium(run, folder: Path) -> Path:
-    tank = run.scene
+    tank = run.record
     speed, error, level = [], [], []
     level0 = None
     for index in range(len(run.times)):
-        particles = run.directory.snapshot(index).particle_set()
-        speed.append(tank.max_speed(particles))
-        error.append(tank.pressure_error(particles))
-        surface = tank.mean_surface_level(particles)
+        snapshot = run.directory.snapshot(index)
+        x, y, u, v, p = (snapshot[name][snapshot.fluid] for name in ("x", "y", "u", "v", "p"))
+        speed.append(still_water.max_speed(u, v, tank.reference_speed))
+        error.append(still_water.pressure_error(y, p, tank.rho0, tank.gravity, tank.depth))
+        surface = still_water.mean_surface_level(x, y, tank.dx, tank.width)
         level0 = surface if level0 is None else level0
         level.append((surface - level0) / tank.dx)
 
@@ -92,12 +95,12 @@ def equilibrium(run, folder: Path) -> Path:
 
 
 def probes(run, folder: Path) -> Path | None:
-    tank, table = run.scene, run.probes
+    tank, table = run.record, run.probes
     if "p_bed_centre" not in table.values or "eta_centre" not in table.values:
         return None
     t_star = table.times / tank.time_scale
     probe_y = table.definitions["p_bed_centre"]["y"]
-    exact_bed = tank.scheme.rho0 * tank.gravity * (tank.depth - probe_y)
+    exact_bed = tank.rho0 * tank.gravity * (tank.depth - probe_y)
 
     figure = ParticleFigure(7.0, 5.0)
     ax_pressure, ax_level = figure.subplots(2, 1, sharex=True)[:, 0]

@@ -6,7 +6,7 @@
                          t = 0, with the interior voids and the kinetic energy (the
                          inviscid flow keeps it) from every snapshot
 
-The exact values come from the scene rebuilt from the recorded case (run_view.py).
+The exact values come from the scene's record in the run's metadata (run_view.py).
 """
 
 from __future__ import annotations
@@ -15,11 +15,18 @@ from pathlib import Path
 
 import numpy as np
 
+from ..metrics.voids import interior_voids
 from .drawing import ParticleFigure
 
 
+def voids(patch, snapshot) -> int:
+    """The interior voids of a snapshot of the patch (pysph_f.metrics.voids)."""
+    fluid = snapshot.fluid
+    return interior_voids(snapshot["x"][fluid], snapshot["y"][fluid], patch.dx, patch.side)
+
+
 def shape(run, folder: Path) -> Path:
-    patch = run.scene
+    patch, scheme = run.record, run.metadata["scheme"]
     omega_t = run.times / patch.time_scale
     wanted = np.linspace(0.0, omega_t[-1], 4)
     indices = sorted({int(np.argmin(np.abs(omega_t - value))) for value in wanted})
@@ -36,21 +43,20 @@ def shape(run, folder: Path) -> Path:
         ax.set_xlim(-reach, reach)
         ax.set_ylim(-reach, reach)
         ax.set_aspect("equal")
-        voids = patch.interior_voids(snapshot.particle_set())
         ax.set_title(f"t omega = {snapshot.time / patch.time_scale:.2f}, "
-                     f"interior voids {voids}", fontsize=9)
+                     f"interior voids {voids(patch, snapshot)}", fontsize=9)
         ax.set_xlabel("x [m]")
     axes[0].set_ylabel("y [m]")
     colour_bar = figure.figure.colorbar(collection, ax=list(axes), shrink=0.85)
     colour_bar.set_label(r"$p / \rho \omega^2 L^2$")
     figure.figure.suptitle(f"{run.name}: rotating square, L/dx = {patch.resolution}, "
-                           f"h/dx = {patch.scheme.h_ratio:g}, diffusion "
-                           f"{patch.scheme.diffusion}", fontsize=10)
+                           f"h/dx = {scheme['h_ratio']:g}, diffusion "
+                           f"{scheme['diffusion']}", fontsize=10)
     return figure.save(folder / "shape.png")
 
 
 def centre_pressure(run, folder: Path) -> Path | None:
-    patch, table = run.scene, run.probes
+    patch, table = run.record, run.probes
     if "p_centre" not in table.values:
         return None
     figure = ParticleFigure(7.0, 6.4)
@@ -65,8 +71,8 @@ def centre_pressure(run, folder: Path) -> Path | None:
     ax_pressure.grid(alpha=0.3)
 
     omega_t = run.times / patch.time_scale
-    snapshots = [run.directory.snapshot(index).particle_set() for index in range(len(omega_t))]
-    ax_voids.plot(omega_t, [patch.interior_voids(s) for s in snapshots], ".-", ms=3, lw=0.9)
+    snapshots = [run.directory.snapshot(index) for index in range(len(omega_t))]
+    ax_voids.plot(omega_t, [voids(patch, s) for s in snapshots], ".-", ms=3, lw=0.9)
     ax_voids.set_ylabel("interior voids\n(empty 2 dx cells)", fontsize=9)
     ax_voids.grid(alpha=0.3)
     if "kinetic_energy" in table.values:

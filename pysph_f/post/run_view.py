@@ -1,26 +1,32 @@
 """A finished (or interrupted) run as post-processing sees it: files only.
 
 Wraps a run directory with the scales and the kernel recorded in its metadata, and
-rebuilds the scene object from the recorded case for scene-specific comparisons
-(exact solutions, reference data). Nothing here touches a solver.
+with the scene's record (Scene.recorded_values, written when the run started): the
+numbers that scene-specific figures need (sizes, probe places, the motion law).
+Nothing here builds a scene or touches a solver.
 """
 
 from __future__ import annotations
 
 from functools import cached_property
+from types import SimpleNamespace
 
 import numpy as np
 
+from ..errors import CaseError
 from ..io.h5part import ProbeTable, Snapshot
 from ..io.run_directory import RunDirectory
-from ..scenes.base import Scene
 from .sph import KernelSpec
 
 
 class RunView:
-    def __init__(self, directory: RunDirectory | str):
+    """``record``: the scene's record, for a run folder written before runs kept it in
+    their metadata (the command line rebuilds it from the recorded case)."""
+
+    def __init__(self, directory: RunDirectory | str, record: dict | None = None):
         self.directory = directory if isinstance(directory, RunDirectory) \
             else RunDirectory(directory)
+        self._record = record
         self._snapshots: dict[int, Snapshot] = {}
 
     @cached_property
@@ -48,6 +54,16 @@ class RunView:
         return KernelSpec.from_metadata(self.metadata)
 
     @cached_property
+    def record(self) -> SimpleNamespace:
+        """The scene's record as attributes (``run.record.depth``)."""
+        record = self._record if self._record is not None else self.metadata.get("scene_record")
+        if record is None:
+            raise CaseError(str(self.directory.snapshots),
+                            "holds no scene record (a run from before pysph_f kept one): "
+                            "plot it with pysph-f plot, which rebuilds it from the case")
+        return SimpleNamespace(**record)
+
+    @cached_property
     def times(self) -> np.ndarray:
         return self.directory.times()
 
@@ -55,17 +71,17 @@ class RunView:
     def probes(self) -> ProbeTable:
         return self.directory.probes()
 
+    @cached_property
+    def summary(self) -> dict:
+        """summary.json ({} when the run has none yet)."""
+        try:
+            return self.directory.summary() or {}
+        except (OSError, ValueError):
+            return {}
+
     def snapshot(self, index: int) -> Snapshot:
         """Snapshot ``index`` (negative from the end), read once and kept."""
         number = range(len(self.times))[index]
         if number not in self._snapshots:
             self._snapshots[number] = self.directory.snapshot(number)
         return self._snapshots[number]
-
-    @cached_property
-    def scene(self) -> Scene:
-        """The scene as the run's case resolved it (geometry and references only)."""
-        from ..cases import case_from_document  # the case machinery needs the scenes
-
-        case = self.metadata["case"]
-        return case_from_document(case, case["case"]["name"]).scene

@@ -12,7 +12,9 @@
 The transverse plane at time t holds the section at x = U t behind the stem, so the
 snapshots, stacked by x, are the pattern the ship leaves (Colagrossi & Colicchio;
 the source paper's Figure 0.1, right). zeta(y) is the highest fluid particle's centre
-plus dx/2 in dx-wide columns (ShipSection.surface_profile).
+plus dx/2 in dx-wide columns (pysph_f.metrics.surface_topology.surface_profile). The
+hull and the plane's sizes come from the scene's record in the run's metadata, the
+breaking events from summary.json (the run found them at its outputs).
 """
 
 from __future__ import annotations
@@ -22,7 +24,8 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 
-from ..metrics.surface_topology import SurfaceEvent, find_breaking_events
+from ..geometry.hulls import hull_of
+from ..metrics.surface_topology import surface_profile
 from .drawing import ParticleFigure, symmetric_limit
 from .vorticity import draw_vorticity, vorticity
 
@@ -30,52 +33,41 @@ from .vorticity import draw_vorticity, vorticity
 VORTICITY_CONTOURS = (0.25, 0.6)
 
 
+def waterline_half_breadth(scene, hull, xi: float) -> float:
+    """The hull's half-breadth at the waterline at x / LPP = xi (held at its last
+    section beyond the description) [m]."""
+    return hull.half_breadth(min(xi, scene.xi_max), [0.0])[0]
+
+
 def wave_pattern(run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """x behind the stem [m] at each snapshot, y across [m], zeta(x, y) [m] (NaN
     inside the hull and where a column holds no fluid)."""
-    scene = run.scene
-    lpp = scene.hull_shape.lpp
+    scene = run.record
+    hull = hull_of(**scene.hull)
     rows, y = [], None
     for index in range(len(run.times)):
         snapshot = run.snapshot(index)
-        y, zeta = scene.surface_profile(snapshot.particle_set())
+        fluid = snapshot.fluid
+        y, zeta = surface_profile(snapshot["x"][fluid], snapshot["y"][fluid], scene.dx,
+                                  scene.half_width)
         xi = snapshot.time / scene.time_scale
-        inside = y < scene.hull_shape.half_breadth(min(xi, scene.hull_shape.xi_max), [0.0])[0]
+        inside = y < waterline_half_breadth(scene, hull, xi)
         rows.append(np.where(inside, np.nan, zeta))
-    return run.times / scene.time_scale * lpp, y, np.array(rows)
+    return run.times / scene.time_scale * scene.lpp, y, np.array(rows)
 
 
-def breaking(run) -> list[SurfaceEvent]:
-    """The breaking events of the run's free surface (pysph_f.metrics.surface_topology), from
-    every snapshot (read one at a time, not kept)."""
-    scene = run.scene
-    grid = scene.surface_grid()
-
-    def snapshots():
-        for index in range(len(run.times)):
-            snapshot = run.directory.snapshot(index)
-            fluid = snapshot.fluid
-            yield snapshot.time, snapshot["x"][fluid], snapshot["y"][fluid]
-
-    return find_breaking_events(snapshots(), grid, lambda t: scene.hull_cells(grid, t))
-
-
-def breaking_summary(run) -> dict:
-    """summary.json's "breaking": each event in x / LPP, y / LPP and heights over T."""
-    scene = run.scene
-    shape = scene.hull_shape
-    events = [event.as_dict(scene.time_scale, shape.lpp, shape.draft) for event in breaking(run)]
-    return {"breaking": {"events": events,
-                         "found": sorted({event["kind"] for event in events}),
-                         "method": "overhangs and trapped air of the free surface on dx "
-                                   "cells (pysph_f.metrics.surface_topology)"}}
+def breaking_events(run) -> list[dict]:
+    """The breaking events the run found (summary.json's "breaking"), each with its
+    kind, x / LPP and y / LPP; none while a run has not reported them."""
+    return run.summary.get("breaking", {}).get("events", [])
 
 
 def profiles(run, folder: Path, pattern=None) -> Path:
     """pattern: wave_pattern(run), if already made."""
-    scene = run.scene
+    scene = run.record
+    hull = hull_of(**scene.hull)
     x, y, zeta = pattern if pattern is not None else wave_pattern(run)
-    lpp, draft = scene.hull_shape.lpp, scene.hull_shape.draft
+    lpp, draft = scene.lpp, scene.draft
     figure = ParticleFigure(8.0, 4.2)
     ax = figure.subplots(1, 1)[0, 0]
     picks = np.unique(np.linspace(0, len(x) - 1, min(12, len(x))).astype(int))
@@ -83,8 +75,7 @@ def profiles(run, folder: Path, pattern=None) -> Path:
     for colour, index in zip(colours, picks):
         ax.plot(y / lpp, zeta[index] / draft, color=colour, lw=1.0,
                 label=f"x/LPP = {x[index] / lpp:.3f}")
-        side = scene.hull_shape.half_breadth(min(x[index] / lpp, scene.hull_shape.xi_max),
-                                             [0.0])[0]
+        side = waterline_half_breadth(scene, hull, x[index] / lpp)
         ax.axvline(side / lpp, color=colour, lw=0.5, ls=":")
     ax.set_xlabel("y / LPP")
     ax.set_ylabel(r"$\zeta$ / T")
@@ -99,11 +90,12 @@ EVENT_MARKERS = {"overturning": ("^", "overturning"), "plunge": ("X", "plunge po
                  "splash-up": ("o", "splash-up"), "ventilation": ("s", "hull ventilated")}
 
 
-def pattern_figure(run, folder: Path, events: list[SurfaceEvent] = (),
-                   pattern=None) -> Path:
-    scene = run.scene
+def pattern_figure(run, folder: Path, events: list[dict] = (), pattern=None) -> Path:
+    """events: breaking_events(run)."""
+    scene = run.record
+    hull = hull_of(**scene.hull)
     x, y, zeta = pattern if pattern is not None else wave_pattern(run)
-    lpp, draft = scene.hull_shape.lpp, scene.hull_shape.draft
+    lpp, draft = scene.lpp, scene.draft
     figure = ParticleFigure(12.0, 5.0)
     plan = figure.figure.add_subplot(1, 2, 1)
     grid_x, grid_y = np.meshgrid(x / lpp, y / lpp, indexing="ij")
@@ -115,14 +107,13 @@ def pattern_figure(run, folder: Path, events: list[SurfaceEvent] = (),
     plan.contour(grid_x, grid_y, zeta / draft, levels=levels[::2], colors="k",
                  linewidths=0.3)
     hull_x = np.linspace(0.0, x[-1] / lpp, 200)
-    hull_y = [scene.hull_shape.half_breadth(min(xi, scene.hull_shape.xi_max), [0.0])[0] / lpp
-              for xi in hull_x]
+    hull_y = [waterline_half_breadth(scene, hull, xi) / lpp for xi in hull_x]
     plan.fill_between(hull_x, 0.0, hull_y, color="0.3")
     for kind, (marker, label) in EVENT_MARKERS.items():
-        chosen = [event for event in events if event.kind == kind]
+        chosen = [event for event in events if event["kind"] == kind]
         if chosen:
-            plan.scatter([event.time / scene.time_scale for event in chosen],
-                         [event.y / lpp for event in chosen], marker=marker, s=40,
+            plan.scatter([event["x_over_lpp"] for event in chosen],
+                         [event["y_over_lpp"] for event in chosen], marker=marker, s=40,
                          facecolor="yellow", edgecolor="k", zorder=5, label=label)
     if events:
         plan.legend(fontsize=7, loc="upper left")
@@ -149,12 +140,12 @@ def vorticity_figure(run, folder: Path) -> Path | None:
     the keel shed)."""
     if len(run.times) < 4:
         return None
-    scene = run.scene
-    shape = scene.hull_shape
-    draft, dx = shape.draft, run.dx
+    scene = run.record
+    hull = hull_of(**scene.hull)
+    draft, dx = scene.draft, run.dx
     picks = [int(round(f * (len(run.times) - 1))) for f in (0.25, 0.5, 0.75, 1.0)]
-    widest = max(shape.half_breadth(min(run.times[i] / scene.time_scale, shape.xi_max),
-                                    [0.0])[0] for i in picks)
+    widest = max(waterline_half_breadth(scene, hull, run.times[i] / scene.time_scale)
+                 for i in picks)
     y_max = min(scene.half_width, widest + 3.0 * draft)
     snapshots = [run.snapshot(i) for i in picks]
     omegas = [vorticity(snap, run.kernel, dx) * scene.time_scale for snap in snapshots]
@@ -226,7 +217,7 @@ def figures(run, folder: Path) -> dict[str, Path]:
     pattern = wave_pattern(run)
     x, y, zeta = pattern
     made = {"profiles": profiles(run, folder, pattern),
-            "wave_pattern": pattern_figure(run, folder, breaking(run), pattern),
+            "wave_pattern": pattern_figure(run, folder, breaking_events(run), pattern),
             "wave_pattern_vts": write_structured_surface(folder / "wave_pattern.vts",
                                                          x, y, zeta),
             "vorticity": vorticity_figure(run, folder)}

@@ -36,9 +36,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..core.motion import motion_from_record
 from ..io.h5part import Snapshot
+from ..metrics import sloshing as compare
+from ..metrics.energy import energy_residual
 from ..metrics.signals import moving_average
-from ..scenes.sloshing import energy_residual
+from ..theory.sloshing_tank import TankTheory
 from .drawing import ParticleFigure, particle_limits, symmetric_limit
 from .vorticity import draw_vorticity, vorticity
 
@@ -243,7 +246,8 @@ def panel_times(snapshot_times, probe_times, right_wall_height, period: float,
 # --- helpers on a run ------------------------------------------------------------------
 
 def case_label(scene) -> str:
-    """L/dx, h/L, the forcing amplitude and T/T1 of a SloshingTank."""
+    """L/dx, h/L, the forcing amplitude and T/T1 of a sloshing tank (its record, or the
+    SloshingTank)."""
     parts = [f"L/dx = {scene.resolution}", f"h/L = {scene.filling:.3g}"]
     if scene.forcing == "sway":
         parts.append(f"A/L = {scene.sway_amplitude / scene.breadth:.3g}")
@@ -258,7 +262,7 @@ def case_label(scene) -> str:
 
 
 def _title(run, what: str) -> str:
-    return f"{run.name} ({case_label(run.scene)}): {what}"
+    return f"{run.name} ({case_label(run.record)}): {what}"
 
 
 def fluid_mass(run) -> float:
@@ -267,8 +271,8 @@ def fluid_mass(run) -> float:
     snapshot = run.snapshot(0)
     if "m" in snapshot:
         return float(snapshot["m"][snapshot.fluid].sum())
-    scene = run.scene
-    return scene.scheme.rho0 * scene.depth * scene.breadth
+    scene = run.record
+    return scene.rho0 * scene.depth * scene.breadth
 
 
 def wall_events(run) -> tuple[RunupEvents, RunupEvents, float]:
@@ -277,7 +281,7 @@ def wall_events(run) -> tuple[RunupEvents, RunupEvents, float]:
     run-up probe (the highest fluid within a band along the wall) is not used: a few
     particles of a film left on the wall, or trapped in the lid's corner, read as a
     run-up to the lid while the water has fallen back."""
-    scene, table = run.scene, run.probes
+    scene, table = run.record, run.probes
     threshold = breaking_threshold(scene.depth, scene.tank_height)
     separation = 0.5 * scene.forcing_period
     return (runup_events(table.times, table[EVENT_PROBES[0]], threshold, separation),
@@ -293,6 +297,17 @@ def tank_frame(snapshot: Snapshot, motion) -> Snapshot:
                                      "y": np.asarray(y)})
 
 
+def tank_theory(scene, period: float | None = None) -> TankTheory:
+    """Potential theory of a sloshing tank's record (SloshingTank.tank_theory from the
+    recorded numbers); ``period``: the steady amplitudes' forcing period, if not the
+    run's."""
+    law = motion_from_record(scene.motion)
+    return TankTheory(scene.breadth, scene.depth, scene.gravity, scene.rho0,
+                      lambda t: law.acceleration(t)[..., 0], scene.elevation_probes,
+                      scene.forcing_period if period is None else period,
+                      scene.sway_amplitude)
+
+
 def _has(table, *names) -> bool:
     return all(name in table.values for name in names) and len(table) > 1
 
@@ -300,7 +315,7 @@ def _has(table, *names) -> bool:
 # --- figures -------------------------------------------------------------------------
 
 def elevations(run, folder: Path) -> Path | None:
-    scene, table = run.scene, run.probes
+    scene, table = run.record, run.probes
     if not _has(table, "eta_left", "eta_right", "runup_left", "runup_right"):
         return None
     T, h, H = scene.forcing_period, scene.depth, scene.tank_height
@@ -365,12 +380,12 @@ def elevations(run, folder: Path) -> Path | None:
 
 
 def vorticity_panels(run, folder: Path) -> Path | None:
-    scene, table = run.scene, run.probes
+    scene, table = run.record, run.probes
     if len(run.times) < 2 or not _has(table, EVENT_PROBES[1]):
         return None
     T, dx, kernel = scene.forcing_period, run.dx, run.kernel
     choice = panel_times(run.times, table.times, table[EVENT_PROBES[1]], T)
-    motion = scene.motion_law()
+    motion = motion_from_record(scene.motion)
     snapshots, omegas = [], []
     for index in choice.indices:
         snapshot = run.snapshot(index)
@@ -421,13 +436,13 @@ def frozen_force(motion, mass: float, centre: tuple[float, float], times) -> np.
 
 
 def loads(run, folder: Path) -> Path | None:
-    scene, table = run.scene, run.probes
+    scene, table = run.record, run.probes
     if not _has(table, "force_x", "force_y", "moment"):
         return None
     T, g = scene.forcing_period, scene.gravity
     mass = fluid_mass(run)
     t = table.times / T
-    motion = scene.motion_law()
+    motion = motion_from_record(scene.motion)
     frozen = frozen_force(motion, mass, (0.5 * scene.breadth, 0.5 * scene.depth), table.times)
     pivot_x, pivot_y = motion.pivot_point
     still_moment = -mass * g * (0.5 * scene.breadth - pivot_x) + 0.0   # no "-0"
@@ -469,7 +484,7 @@ def energy_budget(run, folder: Path) -> Path | None:
     """W, dE, the two dissipations and the residual R = dE - W + D_visc + D_diff, split
     into the wall condition's work (which the core sums) and what remains of R after it
     (the time stepping's error)."""
-    scene, table = run.scene, run.probes
+    scene, table = run.record, run.probes
     if not _has(table, "work", *ENERGY_TERMS, *DISSIPATION_TERMS):
         return None
     T = scene.forcing_period
@@ -518,17 +533,18 @@ def energy_budget(run, folder: Path) -> Path | None:
 
 
 def linear_theory(run, folder: Path) -> Path | None:
-    scene, table = run.scene, run.probes
-    if not scene.has_linear_theory() or not _has(table, "eta_left", "eta_right", "force_x"):
+    scene, table = run.record, run.probes
+    if not scene.has_linear_theory or not _has(table, "eta_left", "eta_right", "force_x"):
         return None
     T, h = scene.forcing_period, scene.depth
     times = table.times
     t = times / T
     walls = {name: table[name] for name in ("eta_left", "eta_right")}
-    theories = {order: scene.theory_elevations(times, order) for order in (1, 2)}
-    errors = {order: scene.elevation_errors(times, walls, order) for order in (1, 2)}
-    force = scene.linear_force(times)
-    force_error = scene.linear_force_error(times, table["force_x"])
+    theory = tank_theory(scene)
+    theories = {order: theory.elevations(times, order) for order in (1, 2)}
+    errors = {order: compare.elevation_errors(theory, times, walls, order) for order in (1, 2)}
+    force = theory.force(times)
+    force_error = compare.force_error(theory, times, table["force_x"])
 
     figure = ParticleFigure(10.0, 7.5)
     axes = figure.subplots(3, 1, sharex=True)[:, 0]

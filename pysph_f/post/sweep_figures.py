@@ -1,5 +1,5 @@
 """The figures of a parameter sweep (``pysph-f plot DIR`` on a sweep folder), drawn from
-its sweep.csv and, for the references, its points' resolved case files.
+its sweep.csv and, for the references, the scene's record in its points' runs.
 
     figures/response.png   sloshing: the largest wall elevation over L against T/T1, one
                            line per filling h/L, over the whole run and over its last two
@@ -17,14 +17,18 @@ Failed points are crosses at the foot of the axes.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
-from ..studies.sweep import RUN_COLUMNS, read_record, read_table
+from ..errors import CaseError
+from ..io.run_directory import RunDirectory
+from ..io.sweep_files import RUN_COLUMNS, read_record, read_table
+from ..theory.sloshing_backbone import critical_filling, period_shift
 from .drawing import ParticleFigure
+from .sloshing import tank_theory
 
 #: T/T1 closer to 1 than this has no finite linear steady amplitude worth drawing
 RESONANCE_GAP = 0.004
@@ -40,10 +44,18 @@ def _mark_failed(ax, xs) -> None:
                 transform=ax.get_xaxis_transform(), label="failed")
 
 
-def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -> list[Path]:
-    """The response map: max(eta_left, eta_right) / L against T/T1 per filling."""
-    from ..cases import load_case
+def recorded_scene(run_folder: Path) -> dict:
+    """The scene's record in a point's run (Scene.recorded_values)."""
+    record = RunDirectory(run_folder).metadata().get("scene_record")
+    if record is None:
+        raise CaseError(str(run_folder), "holds no scene record (a run from before pysph_f "
+                                         "kept one): plot the sweep with pysph-f plot")
+    return record
 
+
+def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path,
+                      record_of=recorded_scene) -> list[Path]:
+    """The response map: max(eta_left, eta_right) / L against T/T1 per filling."""
     groups: dict[float, list[dict]] = {}
     for row in rows:
         groups.setdefault(round(_number(row.get("h/L")), 6), []).append(row)
@@ -70,12 +82,12 @@ def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -
         late = np.array([_number(row.get("eta_last_2T_max_m")) for row in ok]) / breadth
         ax_late.plot(ratio, late, "o-", color=colour, lw=1.4, ms=4,
                      label=f"SPH, h/L = {filling:g}")
-        scene = load_case(str(folder / ok[0]["point"] / "case.toml")).scene
+        scene = SimpleNamespace(**record_of(folder / ok[0]["point"]))
         amplitude = scene.sway_amplitude / scene.breadth
         grid = np.linspace(min(ratio.min(), 0.8), max(ratio.max(), 1.2), 161)
         grid = grid[np.abs(grid - 1.0) > RESONANCE_GAP]
-        linear = np.array([max(dataclasses.replace(scene, period=None, period_ratio=float(r))
-                               .linear_amplitudes().values()) for r in grid]) / scene.breadth
+        linear = np.array([max(tank_theory(scene, float(r) * scene.natural_period)
+                               .steady_amplitudes().values()) for r in grid]) / scene.breadth
         below = grid < 1.0  # the two branches, not joined across the resonance
         for axes in (ax, ax_late):
             axes.plot(grid[below], linear[below], "--", color=colour, lw=0.9,
@@ -99,13 +111,11 @@ def sloshing_response(folder: Path, record: dict, rows: list[dict], out: Path) -
     return [figure.save(out / "response.png")]
 
 
-def free_oscillation_backbone(folder: Path, record: dict, rows: list[dict],
-                              out: Path) -> list[Path]:
+def free_oscillation_backbone(folder: Path, record: dict, rows: list[dict], out: Path,
+                              record_of=recorded_scene) -> list[Path]:
     """T(a) / T(a_min) - 1 against h/L, a the initial tilt: the first mode stiffens
     (a hard spring, the period falls with the amplitude) below h/L = 0.3368 and softens
     above it, to third order (Tadjbakhsh & Keller 1960)."""
-    from ..theory.sloshing_backbone import critical_filling, period_shift
-
     tilt_key = "scene.initial_tilt"
     ok = [row for row in rows if row["status"] == "ok"]
     groups: dict[float, list[dict]] = {}
@@ -143,7 +153,8 @@ def free_oscillation_backbone(folder: Path, record: dict, rows: list[dict],
     return [figure.save(out / "backbone.png")]
 
 
-def key_results(folder: Path, record: dict, rows: list[dict], out: Path) -> list[Path]:
+def key_results(folder: Path, record: dict, rows: list[dict], out: Path,
+                record_of=recorded_scene) -> list[Path]:
     """Each key result against the first swept key, one line per value of the others."""
     keys = [item["key"] for item in record.get("vary", [])]
     skip = {"point", *keys, *RUN_COLUMNS, *record.get("highlights", [])}
@@ -175,12 +186,13 @@ def key_results(folder: Path, record: dict, rows: list[dict], out: Path) -> list
     return paths
 
 
-#: scene name -> function(folder, record, rows, figures folder) -> paths
+#: scene name -> function(folder, record, rows, figures folder, record_of) -> paths
 SWEEP_FIGURES = {"sloshing": sloshing_response}
 
 
-def sweep_figures(folder) -> list[Path]:
-    """Write the sweep's figures into its figures/ folder; returns their paths."""
+def sweep_figures(folder, record_of=recorded_scene) -> list[Path]:
+    """Write the sweep's figures into its figures/ folder; returns their paths.
+    ``record_of(run folder)``: the scene's record of a point's run."""
     folder = Path(folder)
     record, rows = read_record(folder), read_table(folder)
     out = folder / "figures"
@@ -191,4 +203,4 @@ def sweep_figures(folder) -> list[Path]:
         make = free_oscillation_backbone
     elif make is sloshing_response and not {"T/T1", "h/L", "eta_left_max_m"} <= columns:
         make = key_results
-    return make(folder, record, rows, out)
+    return make(folder, record, rows, out, record_of)

@@ -11,14 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..io.h5part import Snapshot
-from .sph import (
-    KernelSpec,
-    moment_matrix,
-    particle_pairs,
-    renormalisation,
-    renormalised_gradient,
-    volumes,
-)
+from .sph import (KernelSpec, moment_matrix, particle_pairs, renormalisation,
+                  renormalised_gradient, volumes)
 
 
 def vorticity(snapshot: Snapshot, kernel: KernelSpec, dx: float) -> np.ndarray:

@@ -5,16 +5,8 @@ crash-safe and restartable.
     result = start_run(load_case("dam-break"), "runs/dam-break")
 """
 
-from .driver import (
-                     FIGURE_LIST,
-                     RUN_FILES,
-                     RunResult,
-                     Schedule,
-                     claim_output_folder,
-                     record_figures,
-                     restart_run,
-                     start_run,
-)
+from .driver import (FIGURE_LIST, RUN_FILES, RunResult, Schedule, claim_output_folder,
+                     record_figures, restart_run, start_run)
 
 __all__ = ["FIGURE_LIST", "RUN_FILES", "RunResult", "Schedule", "claim_output_folder",
            "record_figures", "restart_run", "start_run"]

@@ -7,6 +7,8 @@ checkpoint_every); the driver advances the solver from one output time to the ne
 - a snapshot, appended to the H5Part file, which is closed again right away, so a run
   killed at any moment leaves every completed snapshot readable;
 - the probe series so far (HDF5 /probes and probes.csv) and the XDMF index;
+- the particles to the scene's observer, if it has one (a ship section finds its
+  breaking events so), whose findings go into summary.json;
 - every ``checkpoint_every`` outputs, a checkpoint (written beside its name, then
   renamed) and summary.json with status "running".
 
@@ -92,6 +94,7 @@ def _run_metadata(case: Case, solver: Solver, resolved: dict) -> dict:
         "case_name": case.name, "scene": scene.name,
         "case": resolved, "case_toml": toml_text(resolved),
         "scheme": scene.scheme.as_dict(), "scene_summary": scene.summary(),
+        "scene_record": scene.recorded_values(),
         "dx": solver.dx, "h": solver.h, "c0": solver.c0, "rho0": scene.scheme.rho0,
         "gamma": scene.scheme.gamma, "kernel": scene.scheme.kernel,
         "gravity": list(solver.gravity), "time_scale": scene.time_scale,
@@ -119,6 +122,8 @@ class _Run:
         self.progress = progress
         self.writer = SnapshotWriter(directory.snapshots, case.output.fields)
         self.xdmf = XdmfIndex(directory.snapshots, directory.xdmf)
+        self.observer = case.scene.output_observer()
+        self.observer_error: str | None = None
         self.started = time.perf_counter()
 
     @property
@@ -146,6 +151,39 @@ class _Run:
             self.writer.write_probes(solver.series)
             write_probe_csv(self.directory.probe_csv, solver.series)
             self.xdmf.update()
+        self.observe(solver.t, solver.particles)
+
+    def observe(self, t: float, particles) -> None:
+        """Show the scene's observer the particles of an output. A fault in it is
+        recorded in the summary and ends the observing, not the run."""
+        if self.observer is None:
+            return
+        try:
+            self.observer.observe(t, particles)
+        except Exception as fault:      # the run's own results must not be lost to it
+            self.observer = None
+            self.observer_error = f"{type(fault).__name__}: {fault}"
+
+    def observe_written(self) -> None:
+        """Replay the snapshots a restarted run keeps to its observer, which a new
+        process starts without."""
+        for index in range(self.n_snapshots):
+            if self.observer is None:
+                return
+            snapshot = self.directory.snapshot(index)
+            self.observe(snapshot.time, snapshot.particle_set())
+
+    def observed_results(self) -> dict:
+        """What the scene's observer found so far (the breaking events of a ship
+        section), for the summary."""
+        if self.observer_error is not None:
+            return {"results_error": self.observer_error}
+        if self.observer is None:
+            return {}
+        try:
+            return self.observer.results()
+        except Exception as fault:
+            return {"results_error": f"{type(fault).__name__}: {fault}"}
 
     def checkpoint(self) -> None:
         solver = self.solver
@@ -160,11 +198,10 @@ class _Run:
             self.write_summary("running")
 
     def write_summary(self, status: str, failure: SimulationError | None = None,
-                      stopped_by: str | None = None, output_error: str | None = None,
-                      results: dict | None = None) -> dict:
+                      stopped_by: str | None = None, output_error: str | None = None) -> dict:
         extra = {"snapshots": self.n_snapshots, "restarts": self.restarts, "threads": threads(),
                  "scene_summary": self.case.scene.summary(),
-                 **provenance(), **(results or {})}
+                 **provenance(), **self.observed_results()}
         if stopped_by is not None:
             extra["stopped_by"] = stopped_by
         if output_error is not None:
@@ -203,15 +240,13 @@ class _Run:
             # inside the try: a signal before the hold begins ends the run as
             # interrupted (its last checkpoint is at the end time), never at "running"
             with _holding_signals():
-                return RunResult("ok", self.write_summary("ok", results=self.snapshot_results()),
-                                 self.directory, self.case)
+                return RunResult("ok", self.write_summary("ok"), self.directory, self.case)
         except SimulationError as failure:
             # the solver holds the last good state: keep it as the final snapshot
             with _holding_signals():
                 self.snapshot({"failure": str(failure)})
-                return RunResult(failure.cause, self.write_summary(
-                    failure.cause, failure, results=self.snapshot_results()),
-                    self.directory, self.case, failure)
+                return RunResult(failure.cause, self.write_summary(failure.cause, failure),
+                                 self.directory, self.case, failure)
         except OutputError as fault:
             # what was written before stays; the last checkpoint is the restart point
             with _holding_signals():
@@ -236,16 +271,6 @@ class _Run:
         finally:
             if self.progress:
                 self.progress.update(solver.t, solver.step, final=True)
-
-    def snapshot_results(self) -> dict:
-        """What the scene reads from the snapshots of the run that has ended (the
-        breaking events of a ship section). A fault in reading them is recorded in
-        the summary, which is still written."""
-        from ..post.run_results import snapshot_results
-        try:
-            return snapshot_results(self.directory)
-        except Exception as fault:      # the run's own results must not be lost to it
-            return {"results_error": f"{type(fault).__name__}: {fault}"}
 
 
 @contextlib.contextmanager
@@ -497,8 +522,10 @@ def restart_run(out_dir, overrides: list[str] = (),
         # outputs written after the checkpoint are redone by the continued run
         run.writer.truncate(run.n_snapshots)
         run.writer.update_metadata({"case": resolved, "case_toml": toml_text(resolved),
+                                    "scene_record": case.scene.recorded_values(),
                                     "restarts": run.restarts})
         run.writer.write_probes(solver.series)
+        run.observe_written()
     else:  # snapshots lost or damaged: a new file, from the checkpoint on
         run.writer.create(_run_metadata(case, solver, resolved))
         run.n_snapshots = 0

@@ -12,10 +12,8 @@ steps, probe samples) and a bound on the snapshot count (each output rewrites th
 XDMF index, so a million of them never end). A run that fits but would take days is
 accepted with a warning that says so.
 
-The byte counts are measured, not guessed: BYTES_PER_PARTICLE (pysph_f.core.limits)
-is the growth of the peak resident memory of a run over its particle count (hydrostatic tank at H/dx = 300,
-1.8e5 particles: 430 B, for the Python arrays, the core's state and neighbour list,
-and the copies made to write a snapshot and a checkpoint), rounded up; a snapshot
+The byte counts are measured, not guessed: BYTES_PER_PARTICLE (pysph_f.core.limits) is
+the growth of the peak resident memory of a run over its particle count; a snapshot
 took 88 B per particle on disk and 13 kB besides (HDF5 headers, the XDMF entry), a
 checkpoint 92 B per particle (FIELD_BYTES, BYTES_PER_SNAPSHOT and
 CHECKPOINT_BYTES_PER_PARTICLE are above each).

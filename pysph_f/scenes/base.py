@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from typing import ClassVar
+from typing import ClassVar, Protocol
 
 from ..core import limits
 from ..core.motion import Motion
@@ -19,6 +19,15 @@ from ..core.scheme import Scheme
 from ..core.solver import AbsorbingLayer, Domain, Solver
 from ..progress import ProgressDisplay
 from . import checks
+
+
+class OutputObserver(Protocol):
+    """Sees the particles at every output of a run, in time order, and sums up what it
+    found for summary.json."""
+
+    def observe(self, time: float, particles: ParticleSet) -> None: ...
+
+    def results(self) -> dict: ...
 
 
 class Scene(ABC):
@@ -145,6 +154,18 @@ class Scene(ABC):
             return [f"scheme.c_factor = {self.scheme.c_factor}: the Mach number "
                     f"{mach:.2f} exceeds 0.1, density errors will exceed about 1 %"]
         return []
+
+    def recorded_values(self) -> dict:
+        """The scene's numbers that post-processing needs (sizes, scales, probe places,
+        the body's motion law), recorded in the run's metadata ("scene_record") when the
+        run starts, so that figures are drawn from the run's files alone. JSON values."""
+        return {"rho0": self.scheme.rho0, "gravity": self.gravity, "dx": self.dx,
+                "time_scale": self.time_scale}
+
+    def output_observer(self) -> OutputObserver | None:
+        """What the scene watches at every output of a run (the breaking events of a
+        ship section), or None."""
+        return None
 
     def summary(self) -> dict:
         """Derived quantities worth recording with a run."""

@@ -26,13 +26,10 @@ from ..core.solver import Domain
 from ..errors import CaseError
 from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
 from ..geometry.particle_sets import still_water, walls
+from ..metrics.dam_break import P1_LOW_PASS, front_series, impact_time, residual_height_series
 from ..metrics.signals import moving_average
 from . import checks
 from .base import Scene
-
-#: the running mean over which P1 is read, in t sqrt(g/H) (the figures, the bench, the
-#: key results): the acoustic ringing of a weakly compressible run is no impact load
-P1_LOW_PASS = 0.05
 
 
 @dataclass
@@ -163,10 +160,16 @@ class DamBreak(Scene):
 
     def front_series(self, times: np.ndarray, front: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(T, Z) in the Martin & Moyce convention: Z = x / L, T = t sqrt(2 g / L)."""
-        return times * math.sqrt(2 * self.gravity / self.column_length), front / self.column_length
+        return front_series(times, front, self.column_length, self.gravity)
 
     def pressure_star(self, pressure: np.ndarray) -> np.ndarray:
         return pressure / (self.scheme.rho0 * self.gravity * self.column_height)
+
+    def recorded_values(self) -> dict:
+        return {**super().recorded_values(), "column_height": self.column_height,
+                "column_length": self.column_length, "tank_length": self.tank_length,
+                "resolution": self.resolution,
+                "pressure_probes": {self.probe_name(y): y for y in self.pressure_probes}}
 
     def key_results(self, times, probes) -> dict:
         """The front's arrival at the downstream wall (the first time the front probe is
@@ -184,43 +187,6 @@ class DamBreak(Scene):
             results.update({"P1_peak_p*": float(np.max(smooth)),
                             "P1_impact_t*": impact_time(t_star, smooth)})
         return results
-
-
-def front_error(T: np.ndarray, Z: np.ndarray, reference: np.ndarray, z_max: float = 3.5) -> float:
-    """RMS relative difference in Z at the reference times, where Z_ref <= z_max."""
-    T_ref, Z_ref = reference[:, 0], reference[:, 1]
-    keep = (Z_ref <= z_max) & (T_ref <= T.max())
-    Z_sim = np.interp(T_ref[keep], T, Z)
-    return float(np.sqrt(np.mean(((Z_sim - Z_ref[keep]) / Z_ref[keep]) ** 2)))
-
-
-def impact_time(t_star: np.ndarray, p_star: np.ndarray, threshold: float = 0.2) -> float:
-    """First time p* exceeds the threshold, linearly interpolated; NaN if never."""
-    above = np.nonzero(p_star > threshold)[0]
-    if len(above) == 0:
-        return math.nan
-    k = above[0]
-    if k == 0:
-        return float(t_star[0])
-    fraction = (threshold - p_star[k - 1]) / (p_star[k] - p_star[k - 1])
-    return float(t_star[k - 1] + fraction * (t_star[k] - t_star[k - 1]))
-
-
-def pressure_metrics(t_star: np.ndarray, p_star: np.ndarray, reference: np.ndarray,
-                     window: float = 0.05, span: tuple[float, float] = (2.3, 6.5)) -> dict:
-    """Impact time against the experiment's and the mean absolute difference in p*
-    over ``span``, the simulated signal low-passed by a centred running mean over
-    ``window`` in t sqrt(g/H) and read at the reference's sample times."""
-    order = np.argsort(reference[:, 0], kind="stable")
-    t_ref, p_ref = reference[order, 0], reference[order, 1]
-    smooth = moving_average(t_star, p_star, window)
-    inside = (t_ref >= span[0]) & (t_ref <= span[1]) & (t_ref <= t_star.max())
-    mad = float(np.mean(np.abs(np.interp(t_ref[inside], t_star, smooth) - p_ref[inside])))
-    t_impact = impact_time(t_star, smooth)
-    t_impact_ref = impact_time(t_ref, p_ref)
-    return {"impact_time": t_impact, "impact_time_reference": t_impact_ref,
-            "impact_delay": t_impact - t_impact_ref, "mean_abs_difference": mad,
-            "peak": float(np.max(smooth)), "window": window}
 
 
 MARTIN_MOYCE_A = 0.05715  # 2.25 in, the column base of Martin & Moyce's n^2 = 2 series
@@ -248,5 +214,5 @@ class MartinMoyce(DamBreak):
                                height: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(tau, H) in Martin & Moyce's Table 6 convention: tau = t sqrt(g / a),
         H = eta / (n^2 a) with n^2 a the initial column height."""
-        return (times * math.sqrt(self.gravity / self.column_length),
-                height / self.column_height)
+        return residual_height_series(times, height, self.column_length, self.column_height,
+                                      self.gravity)

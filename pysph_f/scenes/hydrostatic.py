@@ -21,6 +21,8 @@ from ..core.solver import Domain
 from ..errors import CaseError
 from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
 from ..geometry.particle_sets import still_water, walls
+from ..metrics import still_water as still_water_metrics
+from ..theory.still_water import compressible_pressure
 from . import checks
 from .base import Scene
 
@@ -112,50 +114,45 @@ class HydrostaticTank(Scene):
                 Probe.elevation("eta_centre", 0.5 * self.width, 0.0, self.wall_height),
                 *Probe.energies()]
 
+    def recorded_values(self) -> dict:
+        return {**super().recorded_values(), "depth": self.depth, "width": self.width,
+                "resolution": self.resolution, "reference_speed": self.reference_speed}
+
     # --- comparison with the exact solution ---------------------------------
 
     def pressure_error(self, particles: ParticleSet) -> float:
         """Relative L2 error of p / (rho0 g H) against 1 - y / H over the fluid."""
         fluid = particles.fluid
-        p_star = particles.p[fluid] / (self.scheme.rho0 * self.gravity * self.depth)
-        exact = 1.0 - particles.y[fluid] / self.depth
-        return float(np.sqrt(np.sum((p_star - exact) ** 2) / np.sum(exact**2)))
+        return still_water_metrics.pressure_error(particles.y[fluid], particles.p[fluid],
+                                                  self.scheme.rho0, self.gravity, self.depth)
 
     def compressible_pressure(self, y: np.ndarray) -> np.ndarray:
-        """The exact still water of the weakly compressible equations [Pa]: dp/dy =
-        -rho(p) g with the Tait density rho(p) = rho0 (1 + p / B)^(1/gamma), B = rho0
-        c0^2 / gamma, and p = 0 at the surface H:
-            p = B [(1 + (1 - 1/gamma) rho0 g (H - y) / B)^(gamma / (gamma - 1)) - 1].
-        It lies above rho0 g (H - y) by about (rho0 g (H - y))^2 / (2 rho0 c0^2), 0.5 % of
-        rho0 g H at the bed for c0 = 10 sqrt(g H): the floor of the incompressible
-        reference, which no refinement in dx removes. (Compressed so, the column's level
-        drops by about 2e-5 H from that of p = rho0 g (H - y); this leaves it out.)"""
-        gamma, rho0 = self.scheme.gamma, self.scheme.rho0
-        stiffness = rho0 * self.c0 ** 2 / gamma
-        head = rho0 * self.gravity * (self.depth - np.asarray(y, dtype=float))
-        return stiffness * ((1.0 + (1.0 - 1.0 / gamma) * head / stiffness)
-                            ** (gamma / (gamma - 1.0)) - 1.0)
+        """The exact still water of the weakly compressible equations [Pa]
+        (pysph_f.theory.still_water), above rho0 g (H - y) by about 0.5 % of rho0 g H
+        at the bed for c0 = 10 sqrt(g H)."""
+        return compressible_pressure(y, self.depth, self.scheme.rho0, self.c0,
+                                     self.scheme.gamma, self.gravity)
 
     def max_speed(self, particles: ParticleSet) -> float:
         """max |u| / sqrt(g H) over the fluid."""
         fluid = particles.fluid
-        return float(np.max(np.hypot(particles.u[fluid], particles.v[fluid])) / self.reference_speed)
+        return still_water_metrics.max_speed(particles.u[fluid], particles.v[fluid],
+                                             self.reference_speed)
 
     def particles_in_walls(self, particles: ParticleSet) -> int:
         """Fluid particles inside or beyond a wall (bed y < 0, sides x < 0 or x > width)."""
         fluid = particles.fluid
-        x, y = particles.x[fluid], particles.y[fluid]
-        return int(np.count_nonzero((x < 0) | (x > self.width) | (y < 0)))
+        return still_water_metrics.particles_outside(particles.x[fluid], particles.y[fluid],
+                                                     self.width)
 
     def surface_tops(self, particles: ParticleSet) -> np.ndarray:
         """Height of the top fluid particle in each dx-wide column that holds fluid."""
         fluid = particles.fluid
-        x, y = particles.x[fluid], particles.y[fluid]
-        column = np.clip((x / self.dx).astype(int), 0, int(round(self.width / self.dx)) - 1)
-        tops = np.full(column.max() + 1, -np.inf)
-        np.maximum.at(tops, column, y)
-        return tops[np.isfinite(tops)]
+        return still_water_metrics.surface_tops(particles.x[fluid], particles.y[fluid],
+                                                self.dx, self.width)
 
     def mean_surface_level(self, particles: ParticleSet) -> float:
         """Mean over dx-wide columns of the top fluid particle's height, plus dx/2."""
-        return float(np.mean(self.surface_tops(particles)) + 0.5 * self.dx)
+        fluid = particles.fluid
+        return still_water_metrics.mean_surface_level(particles.x[fluid], particles.y[fluid],
+                                                      self.dx, self.width)

@@ -3,17 +3,12 @@ test of tensile instability at a free surface (Colagrossi 2005, thesis section 3
 Le Touze et al. 2013, Prog. Oceanogr., section 4).
 
 The patch, of side L, starts in rigid rotation u = omega y, v = -omega x about its
-centre, under the pressure field that keeps the flow incompressible at t = 0: the
-solution of laplacian(p) = 2 rho omega^2 with p = 0 on the square's sides, as the series
-
-    p0(x, y) = -32 rho omega^2 L^2 / pi^4
-               * sum over odd m, n of sin(m pi x* / L) sin(n pi y* / L) / (m n (m^2 + n^2))
-
-with x* = x + L/2 and y* = y + L/2. The pressure is negative inside (the centrifugal
+centre, under the pressure field p0 that keeps the flow incompressible at t = 0 (a
+series, pysph_f.theory.rotating_square). The pressure is negative inside (the centrifugal
 pull is held by tension), which is where standard SPH breaks up: particles clump and
 voids open in the middle. The corners are flung out into four arms.
 
-Reference (exact): p0 at the centre, -0.1473 rho omega^2 L^2 (from the series above);
+Reference (exact): p0 at the centre, -0.1473 rho omega^2 L^2;
 the centre is a stagnation point and, since reversing the rotation is a mirror image
 of the square, the centre pressure is even in time: it leaves p0 only at second order
 in omega t. The kinetic energy and the angular momentum of the inviscid incompressible
@@ -33,22 +28,10 @@ from ..core.scheme import Scheme
 from ..core.solver import Domain
 from ..errors import CaseError
 from ..geometry.lattice import block, block_particles
+from ..metrics.voids import interior_voids
+from ..theory.rotating_square import rotating_square_pressure
 from . import checks
 from .base import Scene
-
-#: odd series terms kept in each direction: the tail is below 1e-7 of the centre value
-SERIES_TERMS = 200
-
-
-def rotating_square_pressure(x_star: np.ndarray, y_star: np.ndarray, side: float,
-                             rho: float, omega: float) -> np.ndarray:
-    """p0 of the rotating square [Pa] at (x*, y*), measured from its lower-left corner."""
-    odd = 2 * np.arange(SERIES_TERMS) + 1
-    sx = np.sin(np.pi * np.outer(x_star, odd) / side)     # (points, m)
-    sy = np.sin(np.pi * np.outer(y_star, odd) / side)     # (points, n)
-    weight = 1.0 / (odd[:, None] * odd[None, :] * (odd[:, None] ** 2 + odd[None, :] ** 2))
-    total = np.einsum("pm,mn,pn->p", sx, weight, sy)
-    return -32.0 * rho * omega**2 * side**2 / np.pi**4 * total
 
 
 @dataclass
@@ -143,6 +126,10 @@ class RotatingPatch(Scene):
         return {"p0 at the centre / (rho omega^2 L^2)": round(self.centre_pressure
                                                              / self.pressure_scale, 5)}
 
+    def recorded_values(self) -> dict:
+        return {**super().recorded_values(), "side": self.side, "resolution": self.resolution,
+                "pressure_scale": self.pressure_scale, "centre_pressure": self.centre_pressure}
+
     def summary(self) -> dict:
         return {**super().summary(), "centre_pressure_exact": self.centre_pressure,
                 "pressure_scale": self.pressure_scale}
@@ -157,16 +144,7 @@ class RotatingPatch(Scene):
                                                   - particles.y[fluid] * particles.u[fluid])))
 
     def interior_voids(self, particles: ParticleSet) -> int:
-        """Empty 2 dx x 2 dx cells within the inner half of the patch's extent (a
-        disc of radius L / 4 about the centre, which stays inside the fluid): each
-        would hold four particles. Tensile instability opens such holes."""
+        """Empty 2 dx x 2 dx cells within the inner half of the patch's extent
+        (pysph_f.metrics.voids): tensile instability opens such holes."""
         fluid = particles.fluid
-        size = 2.0 * self.dx
-        count = int(0.5 * self.side // size)
-        edges = (np.arange(count + 1) - 0.5 * count) * size
-        cells, _, _ = np.histogram2d(particles.x[fluid], particles.y[fluid],
-                                     bins=[edges, edges])
-        centres = 0.5 * (edges[1:] + edges[:-1])
-        inside = np.hypot(*np.meshgrid(centres, centres, indexing="ij")) \
-            < 0.25 * self.side - size
-        return int(np.count_nonzero((cells == 0) & inside))
+        return interior_voids(particles.x[fluid], particles.y[fluid], self.dx, self.side)

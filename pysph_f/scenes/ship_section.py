@@ -27,14 +27,13 @@ from ..core.scheme import Scheme
 from ..core.solver import AbsorbingLayer, Domain
 from ..errors import CaseError
 from ..geometry.deforming_section import DeformingSection
-from ..geometry.hulls import Hull, OffsetsHull, WedgeBow, WigleyHull
+from ..geometry.hulls import HULLS, Hull, hull_of
 from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
 from ..geometry.particle_sets import still_water, walls
-from ..metrics.surface_topology import SurfaceGrid, surface_topology
+from ..metrics.surface_topology import (BreakingDetector, SurfaceGrid, surface_profile,
+                                        surface_topology)
 from . import checks
 from .base import Scene
-
-HULLS = ("wedge", "wigley", "dtmb5415")
 
 
 @dataclass
@@ -138,11 +137,7 @@ class ShipSection(Scene):
 
     @property
     def hull_shape(self) -> Hull:
-        if self.hull == "wedge":
-            return WedgeBow(half_angle=self.half_angle, draft=self.draft)
-        if self.hull == "wigley":
-            return WigleyHull(draft=self.draft)
-        return OffsetsHull.dtmb5415()
+        return hull_of(self.hull, self.half_angle, self.draft)
 
     def _hull_heights(self) -> np.ndarray:
         shape = self.hull_shape
@@ -297,6 +292,18 @@ class ShipSection(Scene):
                   for depth in self.HULL_PROBE_DEPTHS),
                 *Probe.energies()]
 
+    def recorded_values(self) -> dict:
+        shape = self.hull_shape
+        return {**super().recorded_values(),
+                "hull": {"name": self.hull, "half_angle": self.half_angle, "draft": self.draft},
+                "lpp": shape.lpp, "draft": shape.draft, "xi_max": shape.xi_max,
+                "froude": self.froude, "resolution": self.resolution,
+                "half_width": self.half_width}
+
+    def output_observer(self) -> BreakingWatch:
+        """The breaking events of the free surface, found at every output."""
+        return BreakingWatch(self)
+
     def summary(self) -> dict:
         layer = self.absorbing_layer()
         return {**super().summary(), "speed": self.speed, "lpp": self.hull_shape.lpp,
@@ -344,13 +351,30 @@ class ShipSection(Scene):
                         ) -> tuple[np.ndarray, np.ndarray]:
         """zeta(y): the highest fluid particle's centre plus dx/2 in dx-wide columns
         across the plane (NaN where a column holds no fluid)."""
-        if bins is None:
-            bins = np.arange(0.0, self.half_width + 0.5 * self.dx, self.dx)
         fluid = particles.fluid
-        x, y = particles.x[fluid], particles.y[fluid]
-        column = np.digitize(x, bins) - 1
-        top = np.full(len(bins) - 1, -np.inf)
-        inside = (column >= 0) & (column < len(top))
-        np.maximum.at(top, column[inside], y[inside])
-        top = np.where(np.isfinite(top), top + 0.5 * self.dx, np.nan)
-        return 0.5 * (bins[1:] + bins[:-1]), top
+        return surface_profile(particles.x[fluid], particles.y[fluid], self.dx,
+                               self.half_width, bins)
+
+
+class BreakingWatch:
+    """The breaking events of a ship section's free surface (pysph_f.metrics.
+    surface_topology), found from the fluid at each output of its run; for summary.json
+    in x / LPP, y / LPP and heights over the draft."""
+
+    def __init__(self, scene: ShipSection):
+        self.scene = scene
+        grid = scene.surface_grid()
+        self.detector = BreakingDetector(grid, lambda t: scene.hull_cells(grid, t))
+
+    def observe(self, time: float, particles: ParticleSet) -> None:
+        fluid = particles.fluid
+        self.detector.observe(time, particles.x[fluid], particles.y[fluid])
+
+    def results(self) -> dict:
+        shape = self.scene.hull_shape
+        events = [event.as_dict(self.scene.time_scale, shape.lpp, shape.draft)
+                  for event in self.detector.events()]
+        return {"breaking": {"events": events,
+                             "found": sorted({event["kind"] for event in events}),
+                             "method": "overhangs and trapped air of the free surface on dx "
+                                       "cells (pysph_f.metrics.surface_topology)"}}

@@ -30,7 +30,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..core.motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion
+from ..core.motion import RAMP_SHAPES, HarmonicMotion, Motion, TabulatedMotion, motion_record
 from ..core.particles import BODY, FLUID, ParticleSet
 from ..core.probes import Probe
 from ..core.scheme import Scheme
@@ -39,10 +39,10 @@ from ..errors import CaseError
 from ..geometry.lattice import block_particles, box_wall_particles, box_walls, fitted_block
 from ..geometry.particle_sets import walls
 from ..io import user_files
-from ..metrics.signals import fit_damped_oscillation, moving_average
+from ..metrics.sloshing import free_decay
 from ..progress import ProgressDisplay
-from ..theory.linear_sloshing import LinearSloshing, natural_period
-from ..theory.second_order_sloshing import SecondOrderSloshing
+from ..theory.linear_sloshing import natural_period
+from ..theory.sloshing_tank import TankTheory
 from . import checks
 from .base import Scene
 
@@ -269,9 +269,6 @@ class SloshingTank(Scene):
         # an eighth of a period: the half-period panels of the vorticity figure
         return self.forcing_period / 8.0
 
-    def linear_theory(self) -> LinearSloshing:
-        return LinearSloshing(self.breadth, self.depth, self.gravity, self.scheme.rho0)
-
     # --- motion and geometry -----------------------------------------------------
 
     def motion_law(self) -> Motion:
@@ -444,126 +441,24 @@ class SloshingTank(Scene):
         return probes + Probe.body_loads() + Probe.body_motion() + Probe.energies() \
             + Probe.dissipation()
 
-    # --- comparison with linear theory -------------------------------------------
+    # --- comparison with potential theory ----------------------------------------
 
     def has_linear_theory(self) -> bool:
         """Linear theory here covers horizontal motion of a tank starting at rest."""
         return self.forcing in ("sway", "none") and self.initial_tilt == 0.0
 
-    def linear_response(self, times: np.ndarray):
-        """The linear modal solution driven from rest by the tank acceleration this
-        scene applies (ramp included): (theory, modal response)."""
+    def tank_theory(self) -> TankTheory:
+        """Potential theory of this tank driven from rest by the acceleration the scene
+        applies (ramp included), at its elevation probes (pysph_f.metrics.sloshing holds
+        the probes to it)."""
         if not self.has_linear_theory():
             raise ValueError(f"no linear theory for forcing = {self.forcing!r} with an "
                              f"initial tilt of {self.initial_tilt} m")
-        theory = self.linear_theory()
         law = self.motion_law()
-        response = theory.modal_response(np.asarray(times, dtype=float),
-                                         lambda t: law.acceleration(t)[..., 0])
-        return theory, response
-
-    def theory_elevations(self, times: np.ndarray, order: int = 1) -> dict[str, np.ndarray]:
-        """Free-surface elevation above the still level at every elevation probe (probe
-        name -> series), to compare with the probe minus the depth h: linear theory
-        (order 1), or linear theory plus the second-order even modes that the linear
-        solution drives (order 2, pysph_f.theory.second_order_sloshing)."""
-        if order not in (1, 2):
-            raise ValueError(f"order must be 1 or 2, got {order!r}")
-        theory, response = self.linear_response(times)
-        names, xs = zip(*self.elevation_probe_positions().items())
-        zeta = theory.elevation(response, np.array(xs))
-        if order == 2:
-            second = SecondOrderSloshing(theory)
-            zeta = zeta + second.elevation(second.response(response), np.array(xs))
-        return {name: zeta[:, k] for k, name in enumerate(names)}
-
-    def linear_force(self, times: np.ndarray) -> np.ndarray:
-        """Linear horizontal force of the fluid on the tank [N/m]: -M a plus the sloshing
-        modes' part (pysph_f.theory.linear_sloshing)."""
-        theory, response = self.linear_response(times)
-        return theory.horizontal_force_on_tank(response)
-
-    def linear_amplitudes(self) -> dict[str, float]:
-        """Steady-state amplitude of the linear elevation at every elevation probe under
-        the sway without its ramp [m] (probe name -> amplitude): the scale of the
-        elevation errors."""
-        theory = self.linear_theory()
-        period, amplitude = self.forcing_period, self.sway_amplitude
-        beta, rate = theory.steady_modal_state(amplitude, period)
-        times = np.linspace(0.0, period, 401)
-        omega = 2.0 * math.pi / period
-        response = theory.modal_response(
-            times, lambda t: -amplitude * omega**2 * np.sin(omega * t),
-            initial_beta=beta, initial_rate=rate)
-        names, xs = zip(*self.elevation_probe_positions().items())
-        zeta = theory.elevation(response, np.array(xs))
-        return {name: float(np.abs(zeta[:, k]).max()) for k, name in enumerate(names)}
-
-    def elevation_errors(self, times: np.ndarray, probes: dict[str, np.ndarray],
-                         order: int = 1, zeroed: bool = False) -> dict[str, float]:
-        """RMS over the samples of (probe - h - theory), over the probe's steady linear
-        amplitude, for every elevation probe in ``probes``; theory of the given order
-        (theory_elevations). With ``zeroed``, each probe is read from its own value at
-        the first sample instead of from h, as a wave gauge is zeroed on the still water
-        before a test: the settled surface's offset as the probe sees it (a fraction of
-        dx) drops out, a drift of the level during the run does not."""
-        theory = self.theory_elevations(times, order)
-        amplitudes = self.linear_amplitudes()
-        errors = {}
-        for name in theory:
-            if name not in probes:
-                continue
-            still = probes[name][0] if zeroed else self.depth
-            difference = probes[name] - still - theory[name]
-            errors[name] = float(np.sqrt(np.mean(difference ** 2)) / amplitudes[name])
-        return errors
-
-    def linear_antisymmetric_error(self, times: np.ndarray,
-                                   probes: dict[str, np.ndarray]) -> float:
-        """The same for the antisymmetric part of the two wall probes, (eta_left -
-        eta_right) / 2, against linear theory at the left one. A horizontal motion drives
-        the odd modes, antisymmetric about the centre; the first non-linear response, the
-        even modes at second order, is symmetric and drops out of this part."""
-        linear = self.theory_elevations(times)["eta_left"]
-        odd = 0.5 * (probes["eta_left"] - probes["eta_right"])
-        return float(np.sqrt(np.mean((odd - linear) ** 2)) / self.linear_amplitudes()["eta_left"])
-
-    def second_order_symmetric_error(self, times: np.ndarray, probes: dict[str, np.ndarray],
-                                     zeroed: bool = False) -> float:
-        """The same for the symmetric part of the two wall probes, (eta_left + eta_right) / 2
-        - h (or less its first value, ``zeroed``), against the second-order even modes
-        alone: the first non-linear response, with the linear one (odd modes) out of it."""
-        first, second = (self.theory_elevations(times, order)["eta_left"] for order in (1, 2))
-        even = 0.5 * (probes["eta_left"] + probes["eta_right"])
-        even = even - (even[0] if zeroed else self.depth)
-        return float(np.sqrt(np.mean((even - (second - first)) ** 2))
-                     / self.linear_amplitudes()["eta_left"])
-
-    def linear_force_error(self, times: np.ndarray, force_x: np.ndarray,
-                           window: float | None = None) -> float:
-        """RMS of (force - linear force) over the RMS of the linear force, both smoothed
-        by a centred running mean over ``window`` (default T/20: the acoustic ringing of
-        a weakly compressible run is no sloshing load)."""
-        window = self.forcing_period / 20.0 if window is None else window
-        linear = self.linear_force(times)
-        difference = moving_average(times, force_x - linear, window)
-        return float(np.sqrt(np.mean(difference**2)
-                             / np.mean(moving_average(times, linear, window) ** 2)))
-
-    def free_decay(self, times: np.ndarray, elevation: np.ndarray) -> dict:
-        """Period and damping of a free oscillation (initial_tilt) from an elevation probe,
-        by a least-squares fit of a decaying cosine about a level that may drift (the
-        settled water's level moves by a fraction of a millimetre, which biases periods
-        read from crossings of the still level): the period against T1 of linear theory,
-        and the share of the amplitude lost per period."""
-        eta = np.asarray(elevation) - self.depth
-        fit = fit_damped_oscillation(times, eta, 2.0 * math.pi / self.natural_period)
-        period = 2.0 * math.pi / fit["omega"]
-        return {"period": period, "natural_period": self.natural_period,
-                "period_error": period / self.natural_period - 1.0,
-                "periods_measured": float((times[-1] - times[0]) / period),
-                "damping_per_period": float(1.0 - math.exp(-fit["lam"] * period)),
-                "amplitude": fit["amplitude"], "fit_rms": fit["rms_residual"]}
+        return TankTheory(self.breadth, self.depth, self.gravity, self.scheme.rho0,
+                          lambda t: law.acceleration(t)[..., 0],
+                          self.elevation_probe_positions(), self.forcing_period,
+                          self.sway_amplitude)
 
     # --- reporting ---------------------------------------------------------------
 
@@ -603,13 +498,24 @@ class SloshingTank(Scene):
     def _free_decay_results(self, times, probes) -> dict:
         """A free oscillation's period (mean of the two wall probes' fits), its error
         against T1, the amplitude lost per period and the fitted amplitude [m]."""
-        fits = [self.free_decay(times, np.asarray(probes[name], dtype=float))
-                for name in ("eta_left", "eta_right")]
+        fits = [free_decay(times, np.asarray(probes[name], dtype=float), self.depth,
+                           self.natural_period) for name in ("eta_left", "eta_right")]
         period = float(np.mean([fit["period"] for fit in fits]))
         return {"free_period_s": period,
                 "free_period_error": period / self.natural_period - 1.0,
                 "free_damping_per_period": float(np.mean([f["damping_per_period"] for f in fits])),
                 "free_amplitude_m": float(np.mean([abs(f["amplitude"]) for f in fits]))}
+
+    def recorded_values(self) -> dict:
+        return {**super().recorded_values(), "breadth": self.breadth, "depth": self.depth,
+                "tank_height": self.tank_height, "filling": self.filling,
+                "resolution": self.resolution, "forcing": self.forcing,
+                "sway_amplitude": self.sway_amplitude, "roll_amplitude": self.roll_amplitude,
+                "forcing_period": self.forcing_period, "natural_period": self.natural_period,
+                "wall_probe_distance": self.wall_probe_distance, "runup_band": self.runup_band,
+                "elevation_probes": self.elevation_probe_positions(),
+                "has_linear_theory": self.has_linear_theory(),
+                "motion": motion_record(self.motion_law())}
 
     def summary(self) -> dict:
         return {**super().summary(), "natural_period_T1": self.natural_period,
@@ -628,20 +534,3 @@ class SloshingTank(Scene):
         if self.forcing == "roll" and self.roll_amplitude == 0.0:
             warnings.append("roll_amplitude = 0: the tank does not move")
         return warnings
-
-
-def fluid_energy(probes) -> np.ndarray:
-    """E(t) = kinetic + potential + elastic energy of the fluid from the probes [J/m]."""
-    return probes["kinetic_energy"] + probes["potential_energy"] + probes["elastic_energy"]
-
-
-def energy_residual(probes, with_wall_work: bool = False) -> np.ndarray:
-    """R(t) = [E(t) - E(0)] - W(t) + D_viscous(t) + D_diffusive(t) from the energy-budget
-    probes (E = kinetic + potential + elastic energy of the fluid, W the work of the
-    tank): what the budget does not account for, the wall condition's and the time
-    stepping's own error [J/m]. With ``with_wall_work`` the wall condition's work, which
-    the core sums too, is subtracted as well: what remains is the time stepping's."""
-    energy = fluid_energy(probes)
-    residual = energy - energy[0] - probes["work"] + probes["viscous_dissipation"] \
-        + probes["diffusive_dissipation"]
-    return residual - probes["wall_work"] if with_wall_work else residual

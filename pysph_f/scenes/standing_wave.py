@@ -17,18 +17,13 @@ so the viscosity a run has can be read from the decay of its energy peaks:
 nu = -(d ln E_peak / dt) / (4 k^2). Re = H sqrt(g H) / nu. The set-up is that of
 Antuono et al. (2010, CPC 181:532) and Colagrossi et al. (2013, PRE 87:023302).
 
-Beyond leading order (Lamb 1932, section 349): the amplitude goes as exp(s t), s the
-root near i omega of the linearised Navier-Stokes dispersion relation of a clean
-surface, (s + 2 nu k^2)^2 + g k tanh(k H) = 4 nu^2 k^3 sqrt(k^2 + s / nu) (the deep-water
-form, the bed's effect being of order exp(-2 k H), 0.2 % at k H = pi). Its decay is
-2 nu k^2 (1 - (nu k^2 / (2 omega))^(1/2) + ...): at Re = 250 the exact linear wave
-decays 10.7 % slower than exp(-4 nu k^2 t), at Re = 1000 5.3 % slower
-(exact_linear_decay), which a run must be held to before the rest is put down to it.
+Beyond leading order the exact linear wave decays slower (10.7 % at Re = 250, 5.3 % at
+1000; pysph_f.theory.standing_wave), which a run must be held to before the rest is
+put down to it.
 """
 
 from __future__ import annotations
 
-import cmath
 import math
 from dataclasses import dataclass, field
 from typing import ClassVar
@@ -40,6 +35,8 @@ from ..core.probes import Probe
 from ..core.scheme import Scheme
 from ..core.solver import Domain
 from ..errors import CaseError
+from ..metrics.wave_decay import measured_viscosity
+from ..theory.standing_wave import dispersion_omega, kinetic_energy_ratio, viscous_decay
 from . import checks
 from .base import Scene
 from .hydrostatic import HydrostaticTank
@@ -94,8 +91,7 @@ class StandingWave(Scene):
     @property
     def omega(self) -> float:
         """omega from the linear dispersion relation omega^2 = g k tanh(k H) [rad/s]."""
-        k = self.wavenumber
-        return math.sqrt(self.gravity * k * math.tanh(k * self.depth))
+        return dispersion_omega(self.wavenumber, self.depth, self.gravity)
 
     @property
     def period(self) -> float:
@@ -125,56 +121,18 @@ class StandingWave(Scene):
                 -scale * np.cos(k * x) * np.sinh(k * y))
 
     def exact_linear_decay(self, viscosity: float) -> complex:
-        """s of the linearised Navier-Stokes wave, amplitude ~ exp(s t) [1/s]: the root
-        near i omega - 2 nu k^2 of the dispersion relation in the module's docstring,
-        by Newton's method (a derivative by complex step; converged to 1e-12)."""
-        k, nu = self.wavenumber, viscosity
-        restoring = self.gravity * k * math.tanh(k * self.depth)
-
-        def residual(s: complex) -> complex:
-            return (s + 2 * nu * k * k) ** 2 + restoring \
-                - 4 * nu * nu * k**3 * cmath.sqrt(k * k + s / nu)
-
-        s = complex(-2 * nu * k * k, self.omega)
-        if nu == 0:
-            return s
-        for _ in range(100):
-            step = 1e-7 * abs(s)
-            slope = (residual(s + step) - residual(s - step)) / (2 * step)
-            update = residual(s) / slope
-            s -= update
-            if abs(update) < 1e-12 * abs(s):
-                return s
-        raise ArithmeticError("the dispersion relation's root did not converge")
+        """s of the linearised Navier-Stokes wave, amplitude ~ exp(s t) [1/s]
+        (pysph_f.theory.standing_wave.viscous_decay)."""
+        return viscous_decay(self.wavenumber, self.depth, self.gravity, self.omega, viscosity)
 
     def kinetic_energy_ratio(self, t: np.ndarray, viscosity: float) -> np.ndarray:
         """The analytic E_k(t) / E_k(0) of viscosity nu."""
-        t = np.asarray(t, dtype=float)
-        return np.exp(-4.0 * viscosity * self.wavenumber**2 * t) \
-            * 0.5 * (1.0 + np.cos(2.0 * self.omega * t))
+        return kinetic_energy_ratio(t, viscosity, self.wavenumber, self.omega)
 
     def measured_viscosity(self, times: np.ndarray, kinetic: np.ndarray) -> dict:
-        """The viscosity read from the decay of the kinetic energy's peaks (at t = n T / 2):
-        each peak located by a parabola through log E_k at its three samples, the first
-        left out (the start-up from the initial state), and
-        nu = -(slope of ln E_peak) / (4 k^2) from a least-squares line through the rest.
-        Also the peaks' mean spacing, as the period. Needs at least three peaks."""
-        times, kinetic = np.asarray(times, dtype=float), np.asarray(kinetic, dtype=float)
-        inner = np.flatnonzero((kinetic[1:-1] > kinetic[:-2]) & (kinetic[1:-1] >= kinetic[2:])) + 1
-        peak_times, peak_logs = [], []
-        for j in inner:
-            below, top, above = np.log(kinetic[j - 1:j + 2])
-            curvature = below - 2.0 * top + above
-            offset = 0.5 * (below - above) / curvature if curvature < 0 else 0.0
-            peak_times.append(times[j] + offset * (times[j + 1] - times[j]))
-            peak_logs.append(top - 0.25 * (below - above) * offset)
-        if len(peak_times) < 4:
-            raise ValueError(f"{len(peak_times)} energy peaks: too few to read a decay "
-                             f"(run at least 2 periods, sampled at T / 20 or finer)")
-        slope = np.polyfit(peak_times[1:], peak_logs[1:], 1)[0]
-        return {"viscosity": -slope / (4.0 * self.wavenumber**2),
-                "period": 2.0 * float(np.mean(np.diff(peak_times))),
-                "peaks": len(peak_times)}
+        """The viscosity read from the decay of the kinetic energy's peaks
+        (pysph_f.metrics.wave_decay)."""
+        return measured_viscosity(times, kinetic, self.wavenumber)
 
     # --- the scene: the still tank of HydrostaticTank, set moving ------------------
 

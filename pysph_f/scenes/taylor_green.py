@@ -2,13 +2,8 @@
 solution, and the test of how long the particle lattice survives a flow that stretches
 it.
 
-    u = -U exp(b t) cos(2 pi x / L) sin(2 pi y / L),
-    v =  U exp(b t) sin(2 pi x / L) cos(2 pi y / L),
-    p = -rho U^2 exp(2 b t) (cos(4 pi x / L) + cos(4 pi y / L)) / 4,
-    b = -8 pi^2 nu / L^2 = -8 pi^2 U / (L Re),
-
-so the largest speed decays as exp(b t) and the kinetic energy as exp(2 b t)
-(../shared/refdata/taylor_green_vortex_decay_analytic.csv). The stagnation points
+its speed decaying as exp(b t), b = -8 pi^2 nu / L^2 = -8 pi^2 U / (L Re)
+(pysph_f.theory.taylor_green). The stagnation points
 stretch the Lagrangian lattice exponentially (rate 2 pi U / L): without shifting it
 breaks into lines along the outflow axes within t U / L of about 0.2, and on the
 stretched lattice the SPH divergence is biased, so the particles' volume sum shrinks
@@ -29,6 +24,7 @@ from ..core.probes import Probe
 from ..core.scheme import Scheme
 from ..core.solver import Domain
 from ..geometry.lattice import block, block_particles
+from ..theory import taylor_green as exact
 from . import checks
 from .base import Scene
 
@@ -90,15 +86,15 @@ class TaylorGreen(Scene):
     @property
     def decay_rate(self) -> float:
         """b = -8 pi^2 nu / L^2 [1/s]."""
-        return -8.0 * math.pi**2 * self.scheme.viscosity / self.side**2
+        return exact.decay_rate(self.scheme.viscosity, self.side)
 
     def exact_speed_ratio(self, t) -> np.ndarray:
         """The largest speed over U: exp(b t)."""
-        return np.exp(self.decay_rate * np.asarray(t, dtype=float))
+        return exact.speed_ratio(t, self.scheme.viscosity, self.side)
 
     def exact_energy_ratio(self, t) -> np.ndarray:
         """The kinetic energy over its initial value: exp(2 b t)."""
-        return np.exp(2.0 * self.decay_rate * np.asarray(t, dtype=float))
+        return exact.energy_ratio(t, self.scheme.viscosity, self.side)
 
     def estimated_particles(self) -> float:
         return block_particles(self.side, self.side, self.dx)
@@ -134,11 +130,7 @@ class TaylorGreen(Scene):
 
     def exact_velocity(self, x, y, t: float) -> tuple[np.ndarray, np.ndarray]:
         """The exact (u, v) [m/s] at the points (x, y) at time t."""
-        k = 2.0 * math.pi / self.side
-        amplitude = self.speed * float(self.exact_speed_ratio(t))
-        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-        return (-amplitude * np.cos(k * x) * np.sin(k * y),
-                amplitude * np.sin(k * x) * np.cos(k * y))
+        return exact.velocity(x, y, t, self.side, self.speed, self.scheme.viscosity)
 
     def velocity_error(self, particles: ParticleSet, t: float) -> float:
         """The mass-weighted L2 norm of the velocity's difference from the exact field at

@@ -43,7 +43,6 @@ from ..cases import builtin_cases, load_case
 from ..errors import SimulationError
 from ..io.reference import load_reference
 from ..metrics.signals import moving_average
-from ..post import stability_figures
 from ..scenes import DamBreak, HydrostaticTank
 
 #: kinetic energy of still water over M g H that counts as bounded: an RMS speed of
@@ -131,7 +130,7 @@ def long_hydrostatic(quick: bool, out: Path) -> StabilityResult:
     passed = (kinetic.max() < STILL_KINETIC_BOUND and not growing and worst["in_walls"] == 0
               and worst["voids"] == 0 and worst["flatness"] <= 0.5)
     t_star = np.arange(1, 41) / 40 * t_end_star
-    figure = stability_figures.histories(
+    figure = _figures().histories(
         _figure_path(out, "long_hydrostatic"), f"still water, H/dx = {tank.resolution}",
         {"kinetic energy / (M g H)": (t_star, kinetic)}, r"$t \sqrt{g / H}$",
         "KE / (M g H)", {"bound": STILL_KINETIC_BOUND})
@@ -176,7 +175,7 @@ def perturbed_start(amplitude: float, quick: bool, out: Path) -> StabilityResult
     name = f"perturbed_start_{amplitude:g}"
     t_star = np.arange(1, len(kinetic) + 1) / samples * t_end_star
     decay = _e_folding_time(t_star, kinetic)
-    figure = stability_figures.histories(
+    figure = _figures().histories(
         _figure_path(out, name), f"still water moved by up to {amplitude:g} dx, "
                                  f"H/dx = {tank.resolution}",
         {"kinetic energy / its peak": (t_star, kinetic / np.nanmax(kinetic))},
@@ -316,7 +315,7 @@ def violent_impact(quick: bool, out: Path) -> StabilityResult:
                     f"(std of p* minus its 0.05 low-pass over t* in "
                     f"[{NOISE_SPAN[0]:g}, {NOISE_SPAN[1]:g}])")
     reference = load_reference(BUCHNER_P1)
-    figure = stability_figures.wall_pressures(
+    figure = _figures().wall_pressures(
         _figure_path(out, "violent_impact"),
         f"dam break, H/dx = {resolution}: P1 at {scene.pressure_probes[0]:g} m "
         f"(thin: raw, thick: 0.05 low-pass)", signals, (reference[:, 0], reference[:, 1]))
@@ -386,7 +385,7 @@ def rotating_patch(quick: bool, out: Path) -> StabilityResult:
         shapes[f"shifting {shifting}, diffusion {diffusion}\nh/dx = {h_ratio:g}, t omega = "
                f"{omega_t[-1]:.2f}, voids "
                f"{patch.interior_voids(solver.particles)}"] = (solver.particles, patch.dx)
-    figure = stability_figures.patch_shapes(
+    figure = _figures().patch_shapes(
         _figure_path(out, "rotating_patch"), f"rotating square, L/dx = {resolution}",
         shapes, patch.pressure_scale, 0.18)
     return StabilityResult(
@@ -513,6 +512,13 @@ def run_stability(out: Path, quick: bool = False, only: list[str] | None = None,
 
 def _header(quick: bool) -> str:
     return f"# pysph-f stability{' --quick' if quick else ''}"
+
+
+def _figures():
+    """The suite's figures; imported when a case draws, so that the command line, which
+    lists the cases, does not load matplotlib."""
+    from ..post import stability_figures
+    return stability_figures
 
 
 def _earlier_results(out: Path, quick: bool) -> dict[str, StabilityResult]:

@@ -24,7 +24,7 @@ Where the runs go. By default a LocalCluster on this machine: as many worker pro
 as there are cores (or points, if fewer), each running one point at a time on
 cores // workers OpenMP threads, so the cores are never oversubscribed. A sweep spends
 its cores on runs side by side before threads within a run: runs share nothing, while
-a run's threads meet at a barrier several times a step (benchmarks/README.md, sweeps).
+a run's threads meet at a barrier several times a step (docs/performance.md, sweeps).
 ``scheduler`` (an address) uses a running cluster instead; each run then takes the CPUs
 of its worker's host shared out among the Dask threads on that host. The sweep folder
 must be one file system for this process and every worker (the runs write there).
@@ -70,11 +70,10 @@ from ..errors import CaseError
 from ..io import user_files
 from ..io.atomic import write_text_atomically
 from ..io.run_directory import RunDirectory
+from ..io.sweep_files import RUN_COLUMNS, SWEEP_FILE, TABLE_FILE
 from ..progress import SweepProgress
 from ..run import size as run_size
 
-SWEEP_FILE = "sweep.json"
-TABLE_FILE = "sweep.csv"
 #: a range a:b:n gives at most this many values
 MOST_VALUES = 10_000
 #: a run's summary statuses that the sweep continues from the checkpoint
@@ -83,10 +82,8 @@ RESUMABLE = ("running", "interrupted", "output failed")
 #: workers had the terminal's SIGINT too) before their workers get one, and how much
 #: longer they have to write their checkpoints
 STOP_GRACE, STOP_WAIT = 5.0, 30.0
-#: a point's status in sweep.csv: ok, failed (the run's failure, in error), error (an
-#: exception, or its worker died twice), interrupted (continued by the next sweep) or
-#: not run; then the run's own columns
-RUN_COLUMNS = ("status", "wall_s", "steps", "t", "threads", "error")
+#: how long [s] a sweep waits for the scheduler that --scheduler names to answer
+SCHEDULER_TIMEOUT_S = 10
 
 
 @dataclass(frozen=True)
@@ -608,7 +605,7 @@ def _cluster(scheduler: str | None, workers: int | None, threads: int | None, po
 
     if scheduler is not None:
         try:
-            client = distributed.Client(scheduler, timeout="10s")
+            client = distributed.Client(scheduler, timeout=f"{SCHEDULER_TIMEOUT_S}s")
         except (OSError, TimeoutError, ValueError) as error:
             raise CaseError("--scheduler", f"no Dask scheduler answers at {_shown(scheduler)} "
                                            f"({user_files.first_line(error)})") from None
@@ -667,23 +664,3 @@ def _threads_by_host(client) -> dict[str, int]:
         slots[host] = slots.get(host, 0) + int(info.get("nthreads", 1))
         most[host] = min(most.get(host, 10**6), int(cpus.get(address, 1)))
     return {host: max(1, most[host] // slots[host]) for host in slots}
-
-
-def read_table(folder) -> list[dict]:
-    """sweep.csv of a sweep folder, numbers as floats, empty cells as None."""
-    path = Path(folder) / TABLE_FILE
-    text = user_files.read_text(path, "sweep table", 64 * 2**20)
-    rows = list(csv.DictReader(io.StringIO(text)))
-    for row in rows:
-        for key, value in row.items():
-            if value == "":
-                row[key] = None
-            elif key not in ("point", "status", "error"):
-                with contextlib.suppress(ValueError):
-                    row[key] = float(value)
-    return rows
-
-
-def read_record(folder) -> dict:
-    """sweep.json of a sweep folder."""
-    return user_files.read_json_object(Path(folder) / SWEEP_FILE, "sweep record")

@@ -36,7 +36,7 @@ The same follows from the linear wall pressure p = -rho phi_t - rho a (xi - L/2)
 the mean wetted walls, F_x = int_{-h}^0 [p(L, z) - p(0, z)] dz: the a-term gives -M a and the
 phi_t-term 2 rho sum R_n' tanh(k_n h) / k_n = 2 rho sum beta_n'' / k_n^2. The hydrostatic head
 of zeta is inside p (p = rho g zeta at z = 0); the strip between z = 0 and zeta adds
-rho g zeta^2 / 2 per wall, second order. tests/test_linear_sloshing.py checks this by
+rho g zeta^2 / 2 per wall, second order. tests/unit/test_linear_sloshing.py checks this by
 quadrature of the wall pressures. The vertical force on the tank is -M g to linear order
 (phi_t has zero mean over the bottom and over the surface).
 

@@ -4,7 +4,7 @@ response that the quadratic free-surface terms drive from the linear solution.
 Reference: the Stokes-type expansion of the free-surface conditions about z = 0, as in
 Faltinsen (1974), "A nonlinear theory of sloshing in rectangular tanks", J. Ship Res. 18:224,
 and Faltinsen & Timokha (2009), *Sloshing*, ch. 8, written here for any tank acceleration
-history and solved mode by mode in time. tests/test_second_order_sloshing.py holds it to the
+history and solved mode by mode in time. tests/unit/test_second_order_sloshing.py holds it to the
 deep-water standing wave of Penney & Price (1952) and to closed-form steady responses.
 
 Set-up, as in pysph_f.theory.linear_sloshing: tank-frame xi in [0, L] from the left wall, z up from
@@ -45,13 +45,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pysph_f.theory.linear_sloshing import (
-    LinearSloshing,
-    ModalResponse,
-    _propagate,
-    modal_state,
-    tank_positions,
-)
+from pysph_f.theory.linear_sloshing import (LinearSloshing, ModalResponse, _propagate,
+                                            modal_state, tank_positions)
 
 DEFAULT_EVEN_MODES = 50
 """Even modes kept at second order (n = 2 ... 100). The forcing of mode n falls with n like

@@ -16,16 +16,10 @@ from matplotlib.image import imread
 
 from pysph_f.cases import load_case
 from pysph_f.core.solver import set_threads, threads
-from pysph_f.post import animation, make_figures
+from pysph_f.post import animation, figures as figures_module, make_figures
 from pysph_f.post.run_view import RunView
-from pysph_f.post.sloshing import (
-    PANEL_OFFSETS,
-    SETTLING_PERIODS,
-    alternation,
-    breaking_threshold,
-    panel_times,
-    runup_events,
-)
+from pysph_f.post.sloshing import (PANEL_OFFSETS, SETTLING_PERIODS, alternation,
+                                   breaking_threshold, panel_times, runup_events)
 from pysph_f.run import start_run
 
 PERIOD = 1.3
@@ -137,12 +131,19 @@ def tiny_run(tmp_path_factory):
 def _is_drawn(path, min_colours=40):
     """A written PNG with a drawing in it: many distinct colours, not a blank canvas."""
     image = imread(path)
-    colours = np.unique((image[..., :3] * 255).astype(np.uint8).reshape(-1, 3), axis=0)
+    rgb = (image[..., :3] * 255).astype(np.uint32)
+    # one integer a colour: unique over rows of bytes sorts far more slowly
+    colours = np.unique((rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2])
     return len(colours) >= min_colours and image[..., :3].std() > 0.02
 
 
 def test_make_figures_draws_every_sloshing_figure(tiny_run, monkeypatch):
+    """The scene's figures and its animation (coloured by vorticity); the generic ones
+    every run gets are drawn by test_cli.py and test_data_flow.py, and left out here."""
     monkeypatch.setattr(animation, "MAX_FRAMES", 4)
+    monkeypatch.setattr(figures_module, "GENERIC_FIGURES", {
+        name: ((lambda run, folder: None), needs) if name != "energy" else (make, needs)
+        for name, (make, needs) in figures_module.GENERIC_FIGURES.items()})
     written = {path.name: path for path in make_figures(tiny_run, with_animation=True)}
     for name in FIGURES:
         assert f"{name}.png" in written, sorted(written)
@@ -159,7 +160,7 @@ def test_make_figures_draws_every_sloshing_figure(tiny_run, monkeypatch):
 
 def test_tiny_run_panels_start_at_a_right_wall_peak(tiny_run):
     run = RunView(tiny_run)
-    period = run.scene.forcing_period
+    period = run.record.forcing_period
     table = run.probes
     choice = panel_times(run.times, table.times, table["eta_right"], period)
     assert not choice.fallback

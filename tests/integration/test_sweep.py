@@ -10,8 +10,10 @@ import numpy as np
 import pytest
 
 from pysph_f.cli import commands as cli
+from pysph_f.io.sweep_files import read_table
 from pysph_f.scenes import DamBreak
-from pysph_f.studies.sweep import Sweep, parse_vary, point_state, read_table
+from pysph_f.studies import sweep as sweep_module
+from pysph_f.studies.sweep import Sweep, parse_vary, point_state
 
 # L/dx = 27 (the shallowest water, h = 0.3 L, two kernel supports deep), no settling,
 # 0.3 s; T = 0.002 T1 shakes the tank at 8 x 10^5 g: a particle leaves the tank within
@@ -285,7 +287,9 @@ def test_a_running_cluster_takes_the_sweep_by_its_address(tmp_path, capsys):
                 lambda dask_scheduler: dask_scheduler.transition_counter) > 0
 
 
-def test_a_scheduler_that_does_not_answer_is_one_line(tmp_path, capsys):
+def test_a_scheduler_that_does_not_answer_is_one_line(tmp_path, capsys, monkeypatch):
+    """After a bounded wait (here 2 s, in use 10 s)."""
+    monkeypatch.setattr(sweep_module, "SCHEDULER_TIMEOUT_S", 2)
     argv = ["sweep", "sloshing", "--vary", "scene.period_ratio=0.9,1.1",
             *[item for text in COARSE for item in ("--set", text)],
             "--out", str(tmp_path / "nowhere"), "--scheduler", "tcp://127.0.0.1:9"]

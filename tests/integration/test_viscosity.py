@@ -1,6 +1,6 @@
 """The laminar viscosity option (scheme.viscosity, scheme.walls): switched off it
 leaves an inviscid run exactly as it was before the option existed, and bad values
-are refused with the option's name. Its validation is tests/test_poiseuille.py."""
+are refused with the option's name. Its validation is tests/validation/test_poiseuille.py."""
 
 from __future__ import annotations
 

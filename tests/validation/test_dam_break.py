@@ -16,8 +16,9 @@ from pysph_f import CaseError
 from pysph_f.core.particles import FLUID, WALL
 from pysph_f.core.scheme import Scheme
 from pysph_f.io.reference import load_reference
+from pysph_f.metrics.dam_break import front_error, impact_time, pressure_metrics
+from pysph_f.metrics.signals import moving_average
 from pysph_f.scenes import DamBreak, MartinMoyce
-from pysph_f.scenes.dam_break import front_error, impact_time, moving_average, pressure_metrics
 
 MM_FRONT = "dambreak_front_MM1952_n2-2_a2.25in_table2.csv"
 KO_FRONT = "dambreak_front_koshizuka_oka_1996.csv"
@@ -133,7 +134,8 @@ def test_wall_pressure_follows_a_published_delta_sph_solution():
     TrixiParticles): on the downstream wall at 6, 30, 60 and 160 mm, the signal low-passed
     over 0.05 in t sqrt(g/H) is within 0.10 of theirs on average over t sqrt(g/H) in [3, 6],
     after the impact's first rise (issue 12). Measured 0.078 / 0.062 / 0.050 / 0.027 at
-    H/dx = 40 and 0.045 / 0.035 / 0.034 / 0.017 at 80 (validation/dam_break/wall_pressure_profile.py);
+    H/dx = 40 and 0.045 / 0.035 / 0.034 / 0.017 at 80
+    (validation/dam_break/wall_pressure_profile.py);
     the source's two interleaved curves differ from their own running mean by 0.013 to
     0.020. Broken on purpose, it fails: with the pressure force 20 % weak (p_i + p_j
     scaled by 0.8) at every height (0.227 / 0.239 / 0.216 / 0.115), with p_j - p_i the

@@ -35,6 +35,7 @@ from pysph_f.core.scheme import KERNELS, VISCOUS_STEP_FACTOR, Scheme
 from pysph_f.core.solver import Domain, Solver
 from pysph_f.geometry.lattice import block
 from pysph_f.geometry.particle_sets import walls
+from pysph_f.theory.poiseuille import startup_velocity
 
 WIDTH = 1e-3          # L [m]
 NU = 1e-6             # [m^2/s]
@@ -45,17 +46,9 @@ U_MAX = FORCE * WIDTH**2 / (8.0 * NU)
 COLUMNS = 12
 
 
-def exact_velocity(y: np.ndarray, t: float, terms: int = 200) -> np.ndarray:
+def exact_velocity(y: np.ndarray, t: float) -> np.ndarray:
     """Morris et al. (1997) eq. 21: the start-up of plane Poiseuille flow from rest."""
-    y = np.asarray(y, dtype=float)
-    u = FORCE / (2.0 * NU) * y * (WIDTH - y)
-    if math.isinf(t):
-        return u
-    for n in range(terms):
-        k = 2 * n + 1
-        u -= (4.0 * FORCE * WIDTH**2 / (NU * math.pi**3 * k**3)
-              * np.sin(k * math.pi * y / WIDTH) * math.exp(-k**2 * math.pi**2 * NU * t / WIDTH**2))
-    return u
+    return startup_velocity(y, t, WIDTH, NU, FORCE)
 
 
 def channel(across: int, scheme: Scheme) -> Solver:

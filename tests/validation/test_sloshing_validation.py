@@ -17,7 +17,8 @@ import pytest
 
 from pysph_f import set_threads
 from pysph_f.cases import load_case
-from pysph_f.scenes.sloshing import energy_residual
+from pysph_f.metrics import sloshing as compare
+from pysph_f.metrics.energy import energy_residual
 
 pytestmark = pytest.mark.slow
 
@@ -46,7 +47,8 @@ def test_natural_period_of_the_first_mode():
                                                          'scene.forcing="none"',
                                                          "scene.initial_tilt=0.01",
                                                          "scene.t_end_periods=6"])
-    decay = scene.free_decay(solver.series.times, probes["eta_left"])
+    decay = compare.free_decay(solver.series.times, probes["eta_left"], scene.depth,
+                               scene.natural_period)
     print(f"period {decay['period']:.5f} s, T1 {decay['natural_period']:.5f} s, error "
           f"{100 * decay['period_error']:+.3f} %, damping "
           f"{100 * decay['damping_per_period']:.2f} % per period")
@@ -90,11 +92,12 @@ def test_forced_sway_against_potential_theory(overrides):
     symmetric part 0.034."""
     scene, solver, probes = run_case("sloshing-linear", ["scene.resolution=100", *overrides])
     times = solver.series.times
-    elevation = scene.elevation_errors(times, probes, order=2, zeroed=True)
-    from_depth = scene.elevation_errors(times, probes, order=2)
-    odd = scene.linear_antisymmetric_error(times, probes)
-    even = scene.second_order_symmetric_error(times, probes, zeroed=True)
-    force = scene.linear_force_error(times, probes["force_x"])
+    theory = scene.tank_theory()
+    elevation = compare.elevation_errors(theory, times, probes, order=2, zeroed=True)
+    from_depth = compare.elevation_errors(theory, times, probes, order=2)
+    odd = compare.antisymmetric_error(theory, times, probes)
+    even = compare.symmetric_error(theory, times, probes, zeroed=True)
+    force = compare.force_error(theory, times, probes["force_x"])
     work = np.max(np.abs(probes["work"]))
     residual = np.max(np.abs(energy_residual(probes))) / work
     stepping = np.max(np.abs(energy_residual(probes, with_wall_work=True))) / work

@@ -64,8 +64,9 @@ import numpy as np
 
 from ...core.scheme import Scheme
 from ...io.reference import load_reference
+from ...metrics.dam_break import front_error, pressure_metrics
+from ...metrics.sloshing import elevation_errors
 from ...scenes import DamBreak, HydrostaticTank, MartinMoyce, ShipSection, SloshingTank, TaylorGreen
-from ...scenes.dam_break import front_error, pressure_metrics
 
 KO_FRONT = "dambreak_front_koshizuka_oka_1996.csv"
 BUCHNER_P1 = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"
@@ -148,7 +149,7 @@ def _sloshing_scene(resolution: int, scheme: Scheme):
 
 def _sloshing_score(scene, solver, samples) -> dict:
     probes = {name: solver.series[name] for name in solver.series.names}
-    errors = scene.elevation_errors(solver.series.times, probes)
+    errors = elevation_errors(scene.tank_theory(), solver.series.times, probes)
     return {"error": float(np.sqrt(np.mean(np.square(list(errors.values()))))),
             "experiment_offset": float("nan")}
 

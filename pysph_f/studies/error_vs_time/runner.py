@@ -36,8 +36,8 @@ def run_one(measure: str, variant, resolution: int, threads: int) -> dict:
     job = json.dumps({"measure": measure, "resolution": resolution,
                       "scheme": variant.changes, "threads": threads})
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    done = subprocess.run([sys.executable, "-m", "pysph_f.studies.error_vs_time.worker", job], env=env,
-                          capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-m", "pysph_f.studies.error_vs_time.worker", job],
+                          env=env, capture_output=True, text=True)
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["no output"])[-1]
         result = {"status": f"crashed: {last}"}
