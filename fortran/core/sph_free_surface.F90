@@ -99,6 +99,14 @@ contains
         real(wp) :: shift_x(MAX_SEGMENTS), shift_y(MAX_SEGMENTS)
         real(wp) :: support2, sx, sy, dx, dy, r2, nearest_lambda
 
+        ! the fluid's volumes in the sorted order: the sort does not carry them, and the
+        ! rates set them only later in the step (lambda read stale or unset ones)
+        !$omp parallel do default(none) shared(state) private(k, i) schedule(static)
+        do k = 1, state%n_fluid
+            i = state%fluid_index(k)
+            state%volume(i) = state%m(i) / state%rho(i)
+        end do
+        !$omp end parallel do
         call surface_measure(state, cells, scheme)
         support2 = (kernel_support_factor(scheme%kernel) * scheme%h)**2
         !$omp parallel do default(none) schedule(static) shared(state, cells, support2) &

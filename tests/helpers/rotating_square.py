@@ -16,11 +16,24 @@ class SquareRun:
     centre_pressure: float       # mean over t omega <= 0.1, over the exact value
 
 
+def centre_pressure_at_the_start(**scheme: str | float) -> float:
+    """The centre pressure over t omega <= 0.1, over the exact value, of the square with
+    the scheme options given: the first outputs of run_rotating_square's run."""
+    patch = _square(scheme)
+    solver = patch.solver(probe_interval=0.005 * patch.time_scale)
+    solver.advance_to(0.1 * patch.time_scale)
+    return float(np.mean(solver.series["p_centre"])) / patch.centre_pressure
+
+
+def _square(scheme: dict):
+    return load_case("rotating-patch", ["scene.resolution=50", "scheme.h_ratio=1.5"]
+                     + [f'scheme.{name}="{value}"' if isinstance(value, str)
+                        else f"scheme.{name}={value!r}" for name, value in scheme.items()]).scene
+
+
 def run_rotating_square(**scheme: str | float) -> SquareRun:
     """The square with the scheme options given (e.g. shifting="delta_plus")."""
-    patch = load_case("rotating-patch", ["scene.resolution=50", "scheme.h_ratio=1.5"]
-                      + [f'scheme.{name}="{value}"' if isinstance(value, str)
-                         else f"scheme.{name}={value!r}" for name, value in scheme.items()]).scene
+    patch = _square(scheme)
     solver = patch.solver(probe_interval=0.005 * patch.time_scale)
     first_void = None
     for k in range(1, 21):

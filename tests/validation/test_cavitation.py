@@ -9,7 +9,7 @@ the scheme without the limit, which must break it, so a limit that did nothing w
 not pass."""
 
 import pytest
-from rotating_square import run_rotating_square
+from rotating_square import centre_pressure_at_the_start
 
 from pysph_f import set_threads
 from pysph_f.cases import load_case
@@ -75,9 +75,9 @@ def test_the_rotating_square_centre_holds_the_cavitation_pressure():
     (measured: 0.500 of exact), where without the limit it is 1.003 of exact."""
     square = load_case("rotating-patch", ["scene.resolution=50", "scheme.h_ratio=1.5"]).scene
     limit = 0.5 * square.centre_pressure
-    run = run_rotating_square(tensile_control="sun2018", cavitation_pressure=limit)
-    print(f"centre pressure {run.centre_pressure:.4f} of exact")
-    assert run.centre_pressure == pytest.approx(0.5, abs=0.02)
+    centre = centre_pressure_at_the_start(tensile_control="sun2018", cavitation_pressure=limit)
+    print(f"centre pressure {centre:.4f} of exact")
+    assert centre == pytest.approx(0.5, abs=0.02)
 
 
 def test_water_at_one_atmosphere_cavitates_at_its_vapour_pressure():

@@ -1,17 +1,18 @@
 """The rotating square patch (Colagrossi 2005): the exact initial pressure field, the
 centre pressure of an SPH run against it, conservation, and the scene end to end.
 When the interior breaks up (tensile instability) is measured by the stress suite
-(`pysph-f stress --only rotating_patch`)."""
+(`pysph-f stability --only rotating_patch`)."""
 
 import numpy as np
 import pytest
+from rotating_square import run_rotating_square
 
 from pysph_f import CaseError, set_threads
 from pysph_f.cases import load_case
 from pysph_f.io import RunDirectory
 from pysph_f.run import start_run
 from pysph_f.scenes import RotatingPatch
-from pysph_f.scenes.rotating_patch import rotating_square_pressure
+from pysph_f.theory.rotating_square import rotating_square_pressure
 
 
 def test_initial_pressure_solves_the_poisson_problem():
@@ -83,3 +84,14 @@ def test_built_in_case_runs_to_its_figures(tmp_path):
 
     made = {path.name for path in make_figures(directory.path)}
     assert {"shape.png", "centre_pressure.png"} <= made
+
+
+def test_the_default_scheme_lets_the_rotating_square_break_up():
+    """The reference run of the shifting and tensile-control tests (test_shifting.py,
+    test_tensile_control.py): the square at L/dx 50 and h/dx 1.5 with neither, which
+    they must hold whole. A void opens by t omega = 1.5 (measured 1.0) and cells are
+    still empty at t omega = 2 (56 measured)."""
+    set_threads(1)      # as the tests it serves run it
+    square = run_rotating_square()
+    assert square.first_void is not None and square.first_void <= 1.5
+    assert square.voids_at_end > 0

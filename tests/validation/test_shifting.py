@@ -28,19 +28,14 @@ def kinetic_energy(particles) -> float:
 
 
 def test_shifting_keeps_the_rotating_square_whole():
-    """No void in the middle to t omega = 2 (without shifting one opens at 1.0), and
-    the centre pressure at the start within 1 % of the exact value (series)."""
+    """No void in the middle to t omega = 2 (without shifting one opens at 1.0:
+    test_rotating_patch.py's reference run), and the centre pressure at the start within
+    1 % of the exact value (series)."""
     square = run_rotating_square(shifting="delta_plus")
     print(f"with shifting: first void {square.first_void}, centre pressure "
           f"{square.centre_pressure:.4f} of exact")
     assert square.first_void is None
     assert square.centre_pressure == pytest.approx(1.0, abs=0.01)
-
-
-def test_without_shifting_the_rotating_square_breaks_up():
-    """The reference run of the test above: it must fail where shifting holds."""
-    first_void = run_rotating_square(shifting="off").first_void
-    assert first_void is not None and first_void <= 1.5
 
 
 def perturbed_tank(shifting: str, amplitude: float = 0.2):
