@@ -1,5 +1,4 @@
-"""Why P1 lags the published delta-SPH solution in the first t sqrt(g/H) after impact
-(issue 12).
+"""Why P1 lags the published delta-SPH solution in the first t sqrt(g/H) after impact.
 
 Runs the Zhou / Buchner dam break for one variant at a time and prints, for P1 at
 y = 0.12 m (0.2H) and 0.16 m:
@@ -30,10 +29,15 @@ change the time steps, so a probe-study run is not step for step the plain run.
     OMP_NUM_THREADS=1 python validation/dam_break/p1_impact_study.py base --probe-study \
         --t-end-star 3.6 --save DIR
     python validation/dam_break/p1_impact_study.py --plot-map DIR/base_r40.npz --save DIR
-    python validation/dam_break/p1_impact_study.py --plot-contact DIR/base_r80.npz --resolution 80 \
-        --save DIR
+    python validation/dam_break/p1_impact_study.py --plot-contact DIR/base_r80.npz \
+        --resolution 80 --save DIR
+    python validation/dam_break/p1_impact_study.py --quick [--out DIR]
 
 About 75 s a variant to t* = 6.6 at H/dx = 40 on one thread, 10 minutes at H/dx = 80.
+--quick (--out is --save) runs the base variant at H/dx = 10 to t* = 3.6 with
+--snapshots and --probe-study, saves it, and draws both figures from the saved file
+(seconds), into DIR (default runs/validation/p1_impact_study): it shows that the
+script works, not what P1 does.
 """
 
 from __future__ import annotations
@@ -42,6 +46,7 @@ import argparse
 import dataclasses
 import json
 import math
+import os
 import sys
 
 import numpy as np
@@ -49,13 +54,16 @@ import numpy as np
 from pysph_f import FLUID, Scheme, set_threads
 from pysph_f.core.probes import Probe
 from pysph_f.io.reference import load_reference
+from pysph_f.metrics.dam_break import pressure_metrics
+from pysph_f.metrics.signals import moving_average
 from pysph_f.post.sph import KernelSpec, kernel_pairs
 from pysph_f.scenes import DamBreak
-from pysph_f.scenes.dam_break import moving_average, pressure_metrics
 
 BUCHNER_P1 = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"
 READ_TIMES = (2.6, 2.7, 2.8, 3.0, 3.3)
 FRONT_TIMES = (1.0, 1.5, 2.0)
+QUICK = {"variants": ["base"], "resolution": 10, "t_end_star": 3.6, "threads": 1,
+         "snapshots": True, "probe_study": True}
 
 # each variant: (what it tests, scene overrides, scheme overrides). The wall_* variants
 # use the scheme options wall_diffusion and wall_density, which the scheme does not
@@ -138,7 +146,7 @@ def corner_snapshot(solver, scene):
 
 
 def probe_readings(solver, scene):
-    """P1 read four ways at each probe height (issue 12, the probe itself): Shepard over
+    """P1 read four ways at each probe height (the probe itself): Shepard over
     the fluid at the wall face (the core's probe), Shepard over fluid and wall particles
     at the wall face, Shepard over the first wall layer alone (the wall particles'
     extrapolated pressure at the probe's height), and Shepard over the fluid half a
@@ -332,11 +340,20 @@ def main(argv=None) -> int:
     parser.add_argument("--resolution", type=int, default=40, help="H / dx")
     parser.add_argument("--t-end-star", type=float, default=6.6)
     parser.add_argument("--threads", type=int, default=1)
-    parser.add_argument("--save", default=None, help="folder for npz and json files")
+    parser.add_argument("--save", "--out", dest="save", default=None,
+                        help="folder for npz and json files (quick: default "
+                             "runs/validation/p1_impact_study)")
     parser.add_argument("--snapshots", action="store_true")
     parser.add_argument("--probe-study", action="store_true",
                         help="read P1 four ways every 0.0025 in t* over [2.3, 3.6]")
+    parser.add_argument("--quick", action="store_true",
+                        help="a seconds-long version: base at H/dx 10 to t* 3.6, both figures")
     args = parser.parse_args(argv)
+    if args.quick:
+        vars(args).update(QUICK)
+        args.save = args.save or "runs/validation/p1_impact_study"
+    if args.save:
+        os.makedirs(args.save, exist_ok=True)
     if args.plot_contact:
         plot_contact(args.plot_contact, f"{args.save or '.'}/first_contact_r{args.resolution}.png",
                      args.resolution)
@@ -362,6 +379,10 @@ def main(argv=None) -> int:
                      **{n: series[n] for n in series.names}, **saved)
             with open(stem + ".json", "w") as handle:
                 json.dump(out, handle, indent=1)
+    if args.quick:
+        saved = f"{args.save}/base_r{args.resolution}.npz"
+        plot_wall_maps([saved], f"{args.save}/wall_pressure_map.png")
+        plot_contact(saved, f"{args.save}/first_contact_r{args.resolution}.png", args.resolution)
     return 0
 
 

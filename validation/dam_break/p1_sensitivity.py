@@ -1,4 +1,4 @@
-"""Why P1 falls short of Buchner's experiment after the first impact (issue 4).
+"""Why P1 falls short of Buchner's experiment after the first impact.
 
 Runs the Zhou / Buchner dam break to t sqrt(g/H) = 3.6 (or --t-end-star) for the
 default scheme and for variants that each change one thing that could plausibly make
@@ -21,8 +21,12 @@ the wall pressure after impact rise faster, and prints for each:
   0.01 apart in t sqrt(g/H), for the acoustic ringing.
 
     python validation/dam_break/p1_sensitivity.py [--resolution 40] [--threads 2] [--only base c40]
+    python validation/dam_break/p1_sensitivity.py --quick [--out DIR]
 
-The default set takes about 7 minutes on 2 cores at H/dx = 40.
+The default set takes about 7 minutes on 2 cores at H/dx = 40. The report goes to
+stdout, and with --out to DIR/p1_sensitivity.txt as well. --quick runs the variants
+base and open at H/dx = 10 on one thread (seconds), into DIR (default
+runs/validation/p1_sensitivity): it shows that the script works, not what P1 does.
 """
 
 from __future__ import annotations
@@ -30,14 +34,16 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 
 from pysph_f import FLUID, Scheme, set_threads
 from pysph_f.io.reference import load_reference
+from pysph_f.metrics.dam_break import pressure_metrics
+from pysph_f.metrics.signals import moving_average
 from pysph_f.post.sph import KernelSpec, kernel_pairs
 from pysph_f.scenes import DamBreak
-from pysph_f.scenes.dam_break import moving_average, pressure_metrics
 
 BUCHNER_P1 = "dambreak_pressure_buchner2002_P1_digitised_jaxsph.csv"
 READ_TIMES = (2.6, 2.7, 2.8, 3.0, 3.3)
@@ -48,6 +54,7 @@ WALL_PROFILE_TIMES = (2.70, 2.75, 2.80)
 TRIXI_TIMES_S = (0.64, 0.66, 0.68, 0.70, 0.72, 0.74, 0.76, 0.78, 0.80)
 TRIXI_P1_PA = (706.1, 1739.4, 3459.1, 3589.3, 3619.9, 3365.0, 3397.6, 3507.1, 3129.3)
 LINE_HEIGHTS = np.linspace(0.07, 0.16, 10)
+QUICK = {"resolution": 10, "threads": 1, "only": ["base", "open"]}
 
 # each variant: (what it tests, scene overrides, scheme overrides)
 VARIANTS = {
@@ -131,30 +138,47 @@ def main(argv=None) -> int:
     parser.add_argument("--t-end-star", type=float, default=3.6)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--only", nargs="+", choices=list(VARIANTS), default=list(VARIANTS))
+    parser.add_argument("--quick", action="store_true",
+                        help="a seconds-long version: base and open at H/dx 10, one thread")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (quick: default "
+                             "runs/validation/p1_sensitivity)")
     args = parser.parse_args(argv)
+    if args.quick:
+        vars(args).update(QUICK)
+        args.out = args.out or Path("runs/validation/p1_sensitivity")
     set_threads(args.threads)
     reference = load_reference(BUCHNER_P1)
-    print(f"Zhou / Buchner dam break, H/dx = {args.resolution}, to t sqrt(g/H) = "
-          f"{args.t_end_star}; P1 low-passed over 0.05, read at t* = "
-          f"{', '.join(str(t) for t in READ_TIMES)}")
+    lines = []
+
+    def say(line: str) -> None:
+        print(line, flush=True)
+        lines.append(line)
+
+    say(f"Zhou / Buchner dam break, H/dx = {args.resolution}, to t sqrt(g/H) = "
+        f"{args.t_end_star}; P1 low-passed over 0.05, read at t* = "
+        f"{', '.join(str(t) for t in READ_TIMES)}")
     order = np.argsort(reference[:, 0], kind="stable")
     experiment = [float(np.interp(t, reference[order, 0], reference[order, 1]))
                   for t in READ_TIMES]
-    print(f"  Buchner (2002): {' '.join(f'{v:5.2f}' for v in experiment)}")
+    say(f"  Buchner (2002): {' '.join(f'{v:5.2f}' for v in experiment)}")
     for name in args.only:
         result = study(name, args.resolution, args.t_end_star, reference)
-        print(f"\n{name}: {VARIANTS[name][0]}  ({result['wall_s']:.0f} s)")
+        say(f"\n{name}: {VARIANTS[name][0]}  ({result['wall_s']:.0f} s)")
         for yp, (mad, values) in result["probes"].items():
-            print(f"  P1 y = {yp:.3f} m: {' '.join(f'{v:5.2f}' for v in values)}   "
-                  f"mean |difference| over [2.3, {args.t_end_star}] {mad:.3f}")
-        print("  incoming depth at t* = 2.4 [m], SPH / Ritter: " + ", ".join(
+            say(f"  P1 y = {yp:.3f} m: {' '.join(f'{v:5.2f}' for v in values)}   "
+                f"mean |difference| over [2.3, {args.t_end_star}] {mad:.3f}")
+        say("  incoming depth at t* = 2.4 [m], SPH / Ritter: " + ", ".join(
             f"x = {xc} m {sph:.3f} / {ritter:.3f}"
             for xc, (sph, ritter) in zip(DEPTH_X, result["depths"])))
-        print("  line [0.07, 0.16] m, ours / TrixiParticles: " + ", ".join(
+        say("  line [0.07, 0.16] m, ours / TrixiParticles: " + ", ".join(
             f"t* {t_s / result['time_scale']:.2f} {ours:.2f} / {theirs / result['rho_g_H']:.2f}"
             for t_s, ours, theirs in zip(TRIXI_TIMES_S, result["line"], TRIXI_P1_PA)))
-        print("  wall pressure p/(rho g H) at t* = 2.7 to 2.8, y = "
-              + ", ".join(f"{yw:g}: {v:.2f}" for yw, v in zip(WALL_HEIGHTS, result["wall"])))
+        say("  wall pressure p/(rho g H) at t* = 2.7 to 2.8, y = "
+            + ", ".join(f"{yw:g}: {v:.2f}" for yw, v in zip(WALL_HEIGHTS, result["wall"])))
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "p1_sensitivity.txt").write_text("\n".join(lines) + "\n")
     return 0
 
 

@@ -1,5 +1,5 @@
 """The dam break's wall pressure at five heights against a published SPH solution and
-the experiment (issue 12).
+the experiment.
 
 Runs the Zhou / Buchner dam break (default scheme and scene) to t* = t sqrt(g/H) = 6.6
 with pressure probes on the downstream wall at the four sensor heights of De Courcy et
@@ -11,8 +11,8 @@ low-passed over 0.05 in t* as in the validation, with
   (the rise [2.3, 3.0] and the plateau [3.0, 6.0] apart): the mean absolute difference
   read at the digitised points, as the validation reads Buchner's;
 - Marrone et al.'s (2011) delta-SPH P1 at H/dx = 80 and 320 as TrixiParticles digitised it
-  (cases/reference/dambreak_pressure_P1_marrone2011_deltasph.csv), read at 0.12 m as issue
-  12 reads it, over the same spans;
+  (cases/reference/dambreak_pressure_P1_marrone2011_deltasph.csv), read at P1 = 0.12 m,
+  over the same spans;
 - Buchner's (2002) experiment at 0.12 m and 0.16 m (its sensor's centre), over [2.3, 6.5].
 
 The source holds two interleaved curves per sensor: their own spread (the mean
@@ -21,9 +21,14 @@ printed beside each figure, as the floor below which a difference means nothing.
 
     OMP_NUM_THREADS=1 python validation/dam_break/wall_pressure_profile.py 40 80 [--save DIR]
     python validation/dam_break/wall_pressure_profile.py --from DIR 40 80 160   # saved runs only
+    python validation/dam_break/wall_pressure_profile.py --quick [--out DIR]
 
-About 100 s at H/dx = 40 on one thread, 15 minutes at 80, 2 hours at 160. --save keeps
-each run's probe series (DIR/wall_pressure_rNN.npz), the report and the figure.
+About 100 s at H/dx = 40 on one thread, 15 minutes at 80, 2 hours at 160. --save (or
+--out) keeps each run's probe series (DIR/wall_pressure_rNN.npz), the report and the
+figure. --quick runs H/dx = 10 and saves it, then makes the report again from the saved
+run as --from does and checks that the two agree (seconds), into DIR (default
+runs/validation/wall_pressure_profile): it shows that the script works, not how close
+the pressure is.
 """
 
 from __future__ import annotations
@@ -36,8 +41,9 @@ import numpy as np
 
 from pysph_f import set_threads
 from pysph_f.io.reference import load_reference
+from pysph_f.metrics.dam_break import pressure_metrics
+from pysph_f.metrics.signals import moving_average
 from pysph_f.scenes import DamBreak
-from pysph_f.scenes.dam_break import moving_average, pressure_metrics
 
 DE_COURCY = "dambreak_wall_pressure_decourcy2024.csv"
 MARRONE_P1 = "dambreak_pressure_P1_marrone2011_deltasph.csv"
@@ -47,6 +53,7 @@ P1_HEIGHT = 0.12
 WINDOW = 0.05
 SPANS = {"rise": (2.3, 3.0), "plateau": (3.0, 6.0), "all": (2.3, 6.0)}
 READ_TIMES = (2.5, 2.6, 2.7, 2.8, 3.0, 3.5, 4.0, 5.0)
+QUICK_RESOLUTION = 10
 
 
 def run(resolution: int) -> dict:
@@ -116,7 +123,8 @@ def report(resolution: int, saved: dict, figures: dict) -> str:
     for y, row in figures.items():
         lines.append(f"  y = {1000 * y:5.1f} mm: " + " ".join(f"{v:5.2f}" for v in row["read"]))
         if "de_courcy_read" in row:
-            lines.append("     De Courcy:  " + " ".join(f"{v:5.2f}" for v in row["de_courcy_read"]))
+            lines.append("     De Courcy:  "
+                         + " ".join(f"{v:5.2f}" for v in row["de_courcy_read"]))
             lines.append("     |ours - De Courcy| mean: " + ", ".join(
                 f"{name} {row[f'de_courcy_{name}']:.3f} (its own spread "
                 f"{row[f'spread_{name}']:.3f})" for name in SPANS))
@@ -125,7 +133,8 @@ def report(resolution: int, saved: dict, figures: dict) -> str:
             lines.append("     |ours - Marrone et al. (2011), H/dx 320| mean: " + ", ".join(
                 f"{name} {row[f'marrone_{name}']:.3f}" for name in SPANS))
         if "buchner" in row:
-            lines.append(f"     |ours - Buchner (2002)| mean over [2.3, 6.5]: {row['buchner']:.3f}")
+            lines.append(f"     |ours - Buchner (2002)| mean over [2.3, 6.5]: "
+                         f"{row['buchner']:.3f}")
     return "\n".join(lines)
 
 
@@ -163,36 +172,58 @@ def plot(runs: dict, path: str) -> None:
     fig.savefig(path, dpi=100)
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("resolutions", nargs="+", type=int, help="H / dx")
-    parser.add_argument("--from", dest="source", default=None,
-                        help="folder of saved runs (wall_pressure_rNN.npz): no run is made")
-    parser.add_argument("--save", default=None, help="folder for the runs, report and figure")
-    parser.add_argument("--threads", type=int, default=1)
-    args = parser.parse_args(argv)
-    set_threads(args.threads)
+def profile(resolutions: list[int], source: str | None, save: str | None) -> str:
+    """Run (or read from source) each resolution, print its report, and write the report
+    and the figure into save (or source): the report's text."""
     runs, texts = {}, []
-    for resolution in args.resolutions:
-        if args.source:
-            saved = dict(np.load(os.path.join(args.source, f"wall_pressure_r{resolution}.npz")))
+    for resolution in resolutions:
+        if source:
+            saved = dict(np.load(os.path.join(source, f"wall_pressure_r{resolution}.npz")))
         else:
             saved = run(resolution)
-            if args.save:
-                os.makedirs(args.save, exist_ok=True)
-                np.savez(os.path.join(args.save, f"wall_pressure_r{resolution}.npz"), **saved)
+            if save:
+                os.makedirs(save, exist_ok=True)
+                np.savez(os.path.join(save, f"wall_pressure_r{resolution}.npz"), **saved)
         runs[resolution] = saved
         texts.append(report(resolution, saved, compare(saved)))
         print(texts[-1], flush=True)
-    folder = args.save or args.source
+    text = "\n\n".join(texts) + "\n"
+    folder = save or source
     if folder:
         with open(os.path.join(folder, "wall_pressure_profile.txt"), "w") as f:
-            f.write("Zhou / Buchner dam break, default scheme and scene (benchmarks/"
+            f.write("Zhou / Buchner dam break, default scheme and scene (validation/dam_break/"
                     "wall_pressure_profile.py): p* = p / (rho g H) on the downstream wall,\n"
                     f"low-passed over {WINDOW} in t* = t sqrt(g/H), against De Courcy et al. "
                     "(2024), Marrone et al. (2011) and Buchner (2002).\n\n")
-            f.write("\n\n".join(texts) + "\n")
+            f.write(text)
         plot(runs, os.path.join(folder, "wall_pressure_profile.png"))
+    return text
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("resolutions", nargs="*", type=int, help="H / dx")
+    parser.add_argument("--from", dest="source", default=None,
+                        help="folder of saved runs (wall_pressure_rNN.npz): no run is made")
+    parser.add_argument("--save", "--out", dest="save", default=None,
+                        help="folder for the runs, report and figure (quick: default "
+                             "runs/validation/wall_pressure_profile)")
+    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--quick", action="store_true",
+                        help=f"a seconds-long version at H/dx {QUICK_RESOLUTION}, "
+                             "then read back as --from does")
+    args = parser.parse_args(argv)
+    set_threads(args.threads)
+    if args.quick:
+        folder = args.save or "runs/validation/wall_pressure_profile"
+        made = profile([QUICK_RESOLUTION], None, folder)
+        if profile([QUICK_RESOLUTION], folder, None) != made:
+            print("the report read back from the saved run differs from the run's")
+            return 1
+        return 0
+    if not args.resolutions:
+        parser.error("give one or more resolutions H/dx, or --quick")
+    profile(args.resolutions, args.source, args.save)
     return 0
 
 

@@ -1,6 +1,7 @@
-"""Observed order of the hydrostatic pressure error against dx (issue 13, check 5).
+"""Observed order of the hydrostatic pressure error against dx.
 
     python validation/hydrostatic/hydrostatic_convergence.py [--resolutions 10 20 40] [--threads 1]
+    python validation/hydrostatic/hydrostatic_convergence.py --quick [--out DIR]
 
 Still water (HydrostaticTank: H = 1 m, width 2H, default scheme) at H/dx = 10, 20, 40,
 run to t sqrt(g/H) = 10; each particle's pressure and height are averaged over the last
@@ -11,7 +12,12 @@ the incompressible p = rho0 g (H - y), and the exact still water of the weakly
 compressible equations we solve (HydrostaticTank.compressible_pressure: the Tait
 column). It is also split into the particles within 3 h of a wall (bed and sides),
 within 3 h of the surface, and the rest, as a mean and an RMS of p / (rho0 g H).
-Output: a table on stdout and in reference_output/hydrostatic_convergence.txt.
+Output: a table on stdout and in reference_output/hydrostatic_convergence.txt (with
+--out, DIR/hydrostatic_convergence.txt).
+
+--quick runs the same table at H/dx = 4 and 8 to t sqrt(g/H) = 4 (seconds), into DIR
+(default runs/validation/hydrostatic_convergence): it shows that the script works, not
+the order.
 """
 
 from __future__ import annotations
@@ -29,6 +35,7 @@ from pysph_f.scenes import HydrostaticTank
 
 WINDOW = 2.0
 SAMPLES = 20
+QUICK = {"resolutions": [4, 8], "t_end": 4.0}
 
 
 def settled_state(tank: HydrostaticTank, t_end_star: float):
@@ -58,8 +65,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--t-end", type=float, default=10.0, help="t sqrt(g/H)")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--report", type=Path,
-                        default=Path("validation/hydrostatic/reference_output/hydrostatic_convergence.txt"))
+                        default=Path("validation/hydrostatic/reference_output/"
+                                     "hydrostatic_convergence.txt"))
+    parser.add_argument("--quick", action="store_true",
+                        help="a seconds-long version at H/dx 4 and 8 to t sqrt(g/H) = 4")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (instead of --report; quick: default "
+                             "runs/validation/hydrostatic_convergence)")
     args = parser.parse_args(argv)
+    if args.quick:
+        vars(args).update(QUICK)
+        args.out = args.out or Path("runs/validation/hydrostatic_convergence")
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        args.report = args.out / "hydrostatic_convergence.txt"
     set_threads(args.threads)
     lines = [f"# {Path(__file__).name}: time-mean pressure over t sqrt(g/H) in "
              f"[{args.t_end - WINDOW:g}, {args.t_end:g}], {time.strftime('%Y-%m-%d %H:%M')}, "

@@ -1,5 +1,5 @@
-"""The bow-wave crest of 2D+t runs of one hull at several resolutions (issue 14's
-convergence point): its height over T and its y / LPP at chosen sections, each run's
+"""The bow-wave crest of 2D+t runs of one hull at several resolutions: its height over
+T and its y / LPP at chosen sections, each run's
 mean relative difference from the finest and from the next finer run, the height's
 observed order where three resolutions each halve dx, the free surface at fixed
 distances off the hull (the wave, without the run-up's thin tip), and what each run
@@ -7,33 +7,45 @@ cost.
 
     python validation/ship_2dt/section_crest_convergence.py RUN_T20 RUN_T40 RUN_T80 \
         [--sections 0.04 0.08 0.12]
+    python validation/ship_2dt/section_crest_convergence.py --quick [--out DIR]
 
 The runs are finished (or stopped) `pysph-f run` folders of a ship-section case; the
 finest is the one with the highest T/dx. A section a run has not reached is left out
 of its difference. The crest is the scene's own measure (the highest water connected
-to the bulk, on dx cells).
+to the bulk, on dx cells). The report goes to stdout, and with --out to
+DIR/section_crest_convergence.txt as well.
+
+--quick first makes three tiny runs (section_plane_sound.quick_runs: a small wedge bow
+at T/dx 4, 8 and 16, to x/LPP 0.04; seconds) in DIR/runs, then reports on them at
+x/LPP 0.02 and 0.04 into DIR (default runs/validation/section_crest_convergence): it
+shows that the script works, not that the crest converges.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import json
 from pathlib import Path
 
 import numpy as np
-from section_plane_sound import sections_reached
+from section_plane_sound import quick_runs, sections_reached
 
+from pysph_f.cases import recorded_case
 from pysph_f.post.run_view import RunView
 from pysph_f.studies.error_vs_time.measures import surface_off_hull
 
 OFF_HULL = (0.1, 0.25, 0.5)     # distances off the hull's waterline, over T
+QUICK = {"resolutions": (4, 8, 16), "sections": [0.02, 0.04]}
 
 
 def crests(folder: str, sections: list[float]) -> tuple[object, dict, dict]:
     """The run's scene; x/LPP -> (crest / T, y / LPP) at the sections it reached; and
     x/LPP -> the free surface's height over T at OFF_HULL."""
     run = RunView(folder)
-    scene = run.scene
+    # the scene's own measures (crest, surface_profile) from the run's recorded case
+    scene = recorded_case(folder).scene
     draft = scene.hull_shape.draft
     found, surface = {}, {}
     for xi, _, k in sections_reached(run, sections):
@@ -46,17 +58,42 @@ def crests(folder: str, sections: list[float]) -> tuple[object, dict, dict]:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("runs", nargs="+", help="ship-section run folders, one hull")
+    parser.add_argument("runs", nargs="*", help="ship-section run folders, one hull")
     parser.add_argument("--sections", type=float, nargs="+", default=[0.04, 0.08, 0.12])
+    parser.add_argument("--quick", action="store_true",
+                        help="make three tiny runs (seconds), then report on them")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (quick: default "
+                             "runs/validation/section_crest_convergence, its runs in DIR/runs)")
     args = parser.parse_args(argv)
-    measured = [(folder, *crests(folder, args.sections)) for folder in args.runs]
+    if args.quick:
+        args.out = args.out or Path("runs/validation/section_crest_convergence")
+        args.runs = args.runs + quick_runs(args.out / "runs", QUICK["resolutions"])
+        args.sections = QUICK["sections"]
+    if not args.runs:
+        parser.error("give run folders, or --quick")
+    text = io.StringIO()
+    with contextlib.redirect_stdout(text):
+        compare(args.runs, args.sections)
+    print(text.getvalue(), end="")
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "section_crest_convergence.txt").write_text(text.getvalue())
+    return 0
+
+
+def compare(folders: list[str], sections: list[float]) -> None:
+    """Print each run's crest and cost, the differences between the runs, the observed
+    order and the surface off the hull."""
+    measured = [(folder, *crests(folder, sections)) for folder in folders]
     measured.sort(key=lambda run: run[1].resolution)
     runs = [(folder, scene, found) for folder, scene, found, _ in measured]
     finest = runs[-1][2]
     for folder, scene, found in runs:
         summary = json.loads((Path(folder) / "summary.json").read_text())
-        cost = (f"{summary['wall_s']:.0f} s, {summary['steps']} steps, {summary['n_fluid']} fluid, "
-                f"{summary['threads']} thread(s), {summary['status']} at x/LPP "
+        cost = (f"{summary['wall_s']:.0f} s, {summary['steps']} steps, "
+                f"{summary['n_fluid']} fluid, {summary['threads']} thread(s), "
+                f"{summary['status']} at x/LPP "
                 f"{summary['t'] / scene.time_scale:.3f}")
         print(f"{folder}: {scene.hull}, Fr {scene.froude:g}, T/dx {scene.resolution} ({cost})")
         cells = "  ".join(f"{xi:g}: {h:.3f} T at y/LPP {y:.4f}" for xi, (h, y) in found.items())
@@ -68,7 +105,6 @@ def main(argv=None) -> int:
         print_difference(coarse, fine, f"T/dx {fine_scene.resolution}")
     print_observed_order(runs)
     print_surface_off_hull(measured)
-    return 0
 
 
 def print_surface_off_hull(measured: list) -> None:

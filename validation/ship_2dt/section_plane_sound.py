@@ -1,5 +1,5 @@
-"""Sound and voids in a 2D+t ship section's plane (issue 14): what the runs of one case
-at two resolutions hold besides the bow wave.
+"""Sound and voids in a 2D+t ship section's plane: what the runs of one case at two
+resolutions hold besides the bow wave.
 
 For each finished run folder (a `ship-2dt` run with snapshots), at x/LPP 0.01 ... 0.12:
 
@@ -15,18 +15,29 @@ For each finished run folder (a `ship-2dt` run with snapshots), at x/LPP 0.01 ..
   (the scene's own measure).
 
 With --figure the pressure over the plane at x/LPP 0.04, 0.08 and 0.12, a column per run.
+The report goes to stdout, and with --out to DIR/section_plane_sound.txt as well.
 
     python validation/ship_2dt/section_plane_sound.py RUN_T40 RUN_T80 [--figure FILE.png]
+    python validation/ship_2dt/section_plane_sound.py --quick [--out DIR]
+
+--quick first makes two tiny runs (quick_runs: a small wedge bow at dx 10 and 5 mm, to
+x/LPP 0.04; seconds) in DIR/runs, then reports on them and draws the figure into DIR
+(default runs/validation/section_plane_sound): it shows that the script works, not what
+the plane holds. The other section scripts' quick modes make their runs here too.
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import numpy as np
 
+from pysph_f import set_threads
+from pysph_f.cases import load_case, recorded_case
 from pysph_f.core.particles import BODY, FLUID
 from pysph_f.post.run_view import RunView
+from pysph_f.run import start_run
 
 SECTIONS = (0.01, 0.02, 0.04, 0.06, 0.08, 0.10, 0.12)
 FIGURE_SECTIONS = (0.04, 0.08, 0.12)
@@ -34,10 +45,28 @@ CELL = 0.005                 # m, the void grid, one for every resolution
 VOID_BELOW = -0.05           # m
 SOUND_BELOW = -0.1           # m
 SURFACE_AT = (0.3, 0.5, 0.7)     # m across
+#: the quick modes' plane: a wedge bow of draft 5 cm to x/LPP 0.04, in water 12 cm deep
+#: and 15 cm across: hundreds to a few thousand particles at T/dx 4 to 16, and a lattice
+#: of dx 10 mm or finer from T/dx 5, on which the voids are measured
+QUICK_PLANE = ["scene.draft=0.05", "scene.half_width=0.15", "scene.depth=0.12",
+               "scene.xi_end=0.04", "output.figures=false"]
+
+
+def quick_runs(folder, resolutions) -> list[str]:
+    """Tiny `pysph-f run ship-2dt-wedge` folders on QUICK_PLANE at each resolution (T/dx),
+    for the section scripts' quick modes, made on one thread; their paths."""
+    set_threads(1)
+    paths = []
+    for resolution in resolutions:
+        path = Path(folder) / f"wedge_t{resolution}"
+        start_run(load_case("ship-2dt-wedge", [*QUICK_PLANE, f"scene.resolution={resolution}"]),
+                  path)
+        paths.append(str(path))
+    return paths
 
 
 def nearest_snapshot(run: RunView, xi: float) -> int:
-    sections = np.asarray(run.times) / run.scene.time_scale
+    sections = np.asarray(run.times) / run.time_scale
     return int(np.argmin(np.abs(sections - xi)))
 
 
@@ -47,7 +76,7 @@ def sections_reached(run: RunView, sections) -> list[tuple[float, float, int]]:
     reached = []
     for xi in sections:
         k = nearest_snapshot(run, xi)
-        at = run.times[k] / run.scene.time_scale
+        at = run.times[k] / run.time_scale
         if abs(at - xi) <= 2e-3:
             reached.append((xi, at, k))
     return reached
@@ -93,20 +122,25 @@ def void_area(scene, particles, xi: float) -> float:
     return float(void.sum()) * CELL * CELL
 
 
-def report(folder: str) -> None:
+def report(folder: str) -> list[str]:
     run = RunView(folder)
-    scene = run.scene
+    # the scene's own measures (surface_profile, crest, the hull) from the recorded case
+    scene = recorded_case(folder).scene
     draft = scene.hull_shape.draft
-    print(f"{folder}: {scene.name}, T/dx {scene.resolution}")
+    lines = [f"{folder}: {scene.name}, T/dx {scene.resolution}"]
     for _, at, k in sections_reached(run, SECTIONS):
         particles = run.snapshot(k).particle_set()
         rms, lowest = sound(scene, particles)
         y, zeta = scene.surface_profile(particles)
-        levels = " / ".join(f"{np.interp(v, y, np.nan_to_num(zeta)) / draft:.2f}" for v in SURFACE_AT)
+        levels = " / ".join(f"{np.interp(v, y, np.nan_to_num(zeta)) / draft:.2f}"
+                            for v in SURFACE_AT)
         crest_y, crest = scene.crest(particles, run.times[k])
-        print(f"  x/LPP {at:.3f}: sound RMS {rms / 1e3:6.1f} kPa, lowest {lowest / 1e3:7.1f} kPa; "
-              f"voids {void_area(scene, particles, at) * 1e4:6.1f} cm^2; surface at y "
-              f"{SURFACE_AT} m {levels} T; crest {crest / draft:.2f} T at y {crest_y:.3f} m")
+        voids = void_area(scene, particles, at)
+        lines.append(f"  x/LPP {at:.3f}: sound RMS {rms / 1e3:6.1f} kPa, lowest "
+                     f"{lowest / 1e3:7.1f} kPa; voids {voids * 1e4:6.1f} cm^2; surface at y "
+                     f"{SURFACE_AT} m {levels} T; crest {crest / draft:.2f} T at y "
+                     f"{crest_y:.3f} m")
+    return lines
 
 
 def scheme_label(scheme) -> str:
@@ -131,7 +165,7 @@ def figure(folders: list[str], path: str) -> None:
                              sharey=True, figsize=(4.2 * len(folders), 4.0 * len(FIGURE_SECTIONS)))
     for j, folder in enumerate(folders):
         run = RunView(folder)
-        scene = run.scene
+        scene = recorded_case(folder).scene
         # marker area in points^2: the particles tile the plane at each resolution
         size = 0.25 if scene.resolution >= 80 else 1.0 if scene.resolution >= 40 else 4.0
         for i, xi in enumerate(FIGURE_SECTIONS):
@@ -158,11 +192,28 @@ def figure(folders: list[str], path: str) -> None:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("runs", nargs="+", help="finished ship-section run folders")
+    parser.add_argument("runs", nargs="*", help="finished ship-section run folders")
     parser.add_argument("--figure", default=None, help="write the pressure figure here")
+    parser.add_argument("--quick", action="store_true",
+                        help="make two tiny runs (seconds), then report on them")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (quick: default "
+                             "runs/validation/section_plane_sound, its runs in DIR/runs)")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.out = args.out or Path("runs/validation/section_plane_sound")
+        args.runs = args.runs + quick_runs(args.out / "runs", (5, 10))
+        args.figure = args.figure or str(args.out / "section_plane_sound.png")
+    if not args.runs:
+        parser.error("give run folders, or --quick")
+    lines = []
     for folder in args.runs:
-        report(folder)
+        described = report(folder)
+        print("\n".join(described), flush=True)
+        lines += described
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "section_plane_sound.txt").write_text("\n".join(lines) + "\n")
     if args.figure:
         figure(args.runs, args.figure)
     return 0

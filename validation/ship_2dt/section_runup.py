@@ -1,4 +1,4 @@
-"""The water on the hull in a 2D+t ship section (issue 14): where the crest stands
+"""The water on the hull in a 2D+t ship section: where the crest stands
 against the hull's side, and how high the water runs up it, for runs of one case at
 several resolutions.
 
@@ -19,17 +19,27 @@ A crest within a dx or two of the side is the run-up on the hull, not a wave sta
 off it.
 
 With --figure the fluid near the hull at x/LPP 0.02, 0.04 and 0.08, a column per run.
+The report goes to stdout, and with --out to DIR/section_runup.txt as well.
 
-    python validation/ship_2dt/section_runup.py RUN_T20 RUN_T40 RUN_T80 [--pressure] [--figure FILE.png]
+    python validation/ship_2dt/section_runup.py RUN_T20 RUN_T40 RUN_T80 [--pressure] \
+        [--figure FILE.png]
+    python validation/ship_2dt/section_runup.py --quick [--out DIR]
+
+--quick first makes two tiny runs (section_plane_sound.quick_runs: a small wedge bow at
+T/dx 5 and 10; seconds) in DIR/runs, then reports on them with --pressure and draws the
+figure into DIR (default runs/validation/section_runup): it shows that the script works,
+not where the water stands.
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import numpy as np
-from section_plane_sound import nearest_snapshot, scheme_label, sections_reached
+from section_plane_sound import nearest_snapshot, quick_runs, scheme_label, sections_reached
 
+from pysph_f.cases import recorded_case
 from pysph_f.core.particles import BODY, FLUID
 from pysph_f.post.run_view import RunView
 
@@ -73,11 +83,12 @@ def side_pressure(scene, particles, xi: float, dx: float) -> float:
     return float(p[near].mean()) if near.any() else float("nan")
 
 
-def report(folder: str, pressure: bool = False) -> None:
+def report(folder: str, pressure: bool = False) -> list[str]:
     run = RunView(folder)
-    scene = run.scene
+    # the scene's own measures (crest, the hull) from the run's recorded case
+    scene = recorded_case(folder).scene
     draft, lpp, dx = scene.hull_shape.draft, scene.hull_shape.lpp, run.dx
-    print(f"{folder}: {scene.name}, T/dx {scene.resolution}, dx {dx * 1e3:.2f} mm")
+    lines = [f"{folder}: {scene.name}, T/dx {scene.resolution}, dx {dx * 1e3:.2f} mm"]
     for _, at, k in sections_reached(run, SECTIONS):
         particles = run.snapshot(k).particle_set()
         crest_y, crest = scene.crest(particles, run.times[k])
@@ -91,7 +102,8 @@ def report(folder: str, pressure: bool = False) -> None:
             lowest = particles.p[particles.kind == FLUID].min()
             line += (f"; by the side {side_pressure(scene, particles, at, dx) / 1e3:6.1f} kPa, "
                      f"lowest {lowest / 1e3:7.1f} kPa")
-        print(line)
+        lines.append(line)
+    return lines
 
 
 def figure(folders: list[str], path: str) -> None:
@@ -103,7 +115,7 @@ def figure(folders: list[str], path: str) -> None:
                              sharey=True, figsize=(4.2 * len(folders), 5.4 * len(FIGURE_SECTIONS)))
     for j, folder in enumerate(folders):
         run = RunView(folder)
-        scene = run.scene
+        scene = recorded_case(folder).scene
         draft = scene.hull_shape.draft
         size = 0.5 if scene.resolution >= 80 else 1.5 if scene.resolution >= 40 else 5.0
         for i, xi in enumerate(FIGURE_SECTIONS):
@@ -133,13 +145,31 @@ def figure(folders: list[str], path: str) -> None:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("runs", nargs="+", help="finished ship-2dt run folders")
+    parser.add_argument("runs", nargs="*", help="finished ship-2dt run folders")
     parser.add_argument("--figure", default=None, help="write the near-hull figure here")
     parser.add_argument("--pressure", action="store_true",
                         help="add the pressure by the side and the lowest pressure")
+    parser.add_argument("--quick", action="store_true",
+                        help="make two tiny runs (seconds), then report on them")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (quick: default "
+                             "runs/validation/section_runup, its runs in DIR/runs)")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.out = args.out or Path("runs/validation/section_runup")
+        args.runs = args.runs + quick_runs(args.out / "runs", (5, 10))
+        args.pressure = True
+        args.figure = args.figure or str(args.out / "section_runup.png")
+    if not args.runs:
+        parser.error("give run folders, or --quick")
+    lines = []
     for folder in args.runs:
-        report(folder, args.pressure)
+        described = report(folder, args.pressure)
+        print("\n".join(described), flush=True)
+        lines += described
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "section_runup.txt").write_text("\n".join(lines) + "\n")
     if args.figure:
         figure(args.runs, args.figure)
     return 0

@@ -1,8 +1,9 @@
-"""Validation runs of the sloshing tank (issue 10), and their report.
+"""Validation runs of the sloshing tank, and their report.
 
     python validation/sloshing/sloshing_validation.py                 # every run, then the report
     python validation/sloshing/sloshing_validation.py --only natural  # runs whose name starts so
     python validation/sloshing/sloshing_validation.py --report-only   # report from finished runs
+    python validation/sloshing/sloshing_validation.py --quick [--out DIR]
 
 Each run is a `pysph-f run` folder under --runs (default runs/sloshing_validation), so
 its figures come from `pysph-f plot`; a finished run is not run again. The runs:
@@ -41,6 +42,12 @@ natural 200 ~65 min, linear 200 ~85 min, violent 200 ~60 min; the whole set abou
 hours. Timings in the report are from
 these runs, on a machine that was doing other work too: benchmarks/sloshing_cost.py
 measures the cost alone.
+
+--quick makes one tiny run of the natural, linear, violent and roll families (h/dx 1.5
+at L/dx = 18, one and a half or two periods from the unsettled lattice; seconds), anew,
+in DIR/runs and writes their report to DIR/sloshing_validation.txt (default DIR
+runs/validation/sloshing_validation): it shows that the script works, not how close the
+runs are.
 """
 
 from __future__ import annotations
@@ -52,16 +59,17 @@ from pathlib import Path
 import numpy as np
 
 from pysph_f import set_threads
-from pysph_f.cases import load_case
+from pysph_f.cases import load_case, recorded_case
 from pysph_f.core.particles import FLUID
 from pysph_f.io.run_directory import RunDirectory
+from pysph_f.metrics import sloshing as compare
+from pysph_f.metrics.energy import energy_residual, fluid_energy
 from pysph_f.metrics.signals import moving_average
 from pysph_f.post.neighbours import pairs_within
 from pysph_f.post.run_view import RunView
 from pysph_f.post.sloshing import alternation, runup_events, wall_events
 from pysph_f.progress import ProgressDisplay
 from pysph_f.run import start_run
-from pysph_f.scenes.sloshing import energy_residual, fluid_energy
 
 SECOND = ["scene.breadth=0.8", "scene.tank_height=0.8", "scene.filling=0.2",
           "scene.sway_amplitude=0.004", "scene.period_ratio=0.8"]
@@ -97,15 +105,28 @@ RUNS = {
     "violent_200_30": ("sloshing", ["scene.resolution=200", "scene.t_end_periods=30"]),
     "roll_90": ("sloshing-roll", []),
 }
+#: the quick mode's runs, one a branch of describe (which reads it from the name; second
+#: shares linear's): h/dx 1.5 at the coarsest resolution it takes (two kernel supports
+#: across the depth), from the unsettled lattice, two periods of the free and the linear
+#: tank for their fits, one and a half of the violent and the rolling one
+QUICK_SIZE = ["scheme.h_ratio=1.5", "scene.resolution=18", "scene.settle_periods=0",
+              "output.figures=false"]
+QUICK_RUNS = {
+    "natural_18_h1.5": ("sloshing-linear", [*FREE_DECAY, *QUICK_SIZE, "scene.t_end_periods=2"]),
+    "linear_18_h1.5": ("sloshing-linear", [*QUICK_SIZE, "scene.t_end_periods=2"]),
+    "violent_18_h1.5": ("sloshing", [*QUICK_SIZE, "scene.t_end_periods=1.5"]),
+    "roll_18_h1.5": ("sloshing-roll", [*QUICK_SIZE, "scene.t_end_periods=1.5"]),
+}
 
 
-def run_all(folder: Path, names: list[str]) -> None:
+def run_all(folder: Path, names: list[str], runs: dict = RUNS, again: bool = False) -> None:
+    """Make the runs of names that folder does not hold finished (all of them, again)."""
     for name in names:
         directory = RunDirectory(folder / name)
         summary = directory.summary() if directory.summary_file.exists() else None
-        if summary and summary["status"] == "ok":
+        if summary and summary["status"] == "ok" and not again:
             continue
-        case_name, overrides = RUNS[name]
+        case_name, overrides = runs[name]
         case = load_case(case_name, overrides)
         print(f"{name}: {case.scene.name}, {len(case.scene.particles())} particles, "
               f"t_end {case.run.t_end:.4g} s", file=sys.stderr)
@@ -115,7 +136,7 @@ def run_all(folder: Path, names: list[str]) -> None:
 
 def cost_line(run: RunView) -> str:
     summary = run.directory.summary()
-    periods = summary["t"] / run.scene.forcing_period
+    periods = summary["t"] / run.record.forcing_period
     share = (summary["body_motion_s"] + summary["probes_s"]) / summary["solver_wall_s"]
     return (f"  cost: {summary['n_fluid'] + summary['n_body']} particles, "
             f"{summary['steps']:,} steps, {summary['wall_s']:.0f} s wall "
@@ -132,25 +153,26 @@ def merged(snapshot, dx: float) -> int:
     return int(np.unique(pairs.i[pairs.i != pairs.j]).size)
 
 
-def penetration(run: RunView) -> dict:
+def penetration(run: RunView, scene) -> dict:
     """Fluid particles past the tank's wall surfaces over the run's snapshots: the most
     in one snapshot, the deepest (spacings), how many snapshots had any, and the most
-    beyond the wall's particle layers (out of the tank); and the most merged particles."""
+    beyond the wall's particle layers (out of the tank); and the most merged particles.
+    ``scene``: the run's, rebuilt from its recorded case (its wall_penetration)."""
     worst = {"inside_wall": 0, "deepest_dx": 0.0, "escaped": 0, "snapshots": 0,
              "of": len(run.times), "merged": 0}
     for index in range(len(run.times)):
         snapshot = run.directory.snapshot(index)
-        found = run.scene.wall_penetration(snapshot["x"], snapshot["y"], snapshot["kind"],
-                                           snapshot.time)
-        found["merged"] = merged(snapshot, run.scene.dx)
+        found = scene.wall_penetration(snapshot["x"], snapshot["y"], snapshot["kind"],
+                                       snapshot.time)
+        found["merged"] = merged(snapshot, run.dx)
         worst["snapshots"] += found["inside_wall"] > 0
         for key in ("inside_wall", "deepest_dx", "escaped", "merged"):
             worst[key] = max(worst[key], found[key])
     return worst
 
 
-def penetration_line(run: RunView) -> str:
-    found = penetration(run)
+def penetration_line(run: RunView, scene) -> str:
+    found = penetration(run, scene)
     return (f"  fluid particles out of the tank (beyond the wall layers): {found['escaped']}; "
             f"past a wall surface: up to {found['inside_wall']} at once, in "
             f"{found['snapshots']} of {found['of']} snapshots, the deepest "
@@ -159,7 +181,7 @@ def penetration_line(run: RunView) -> str:
 
 
 def events_lines(run: RunView) -> list[str]:
-    scene = run.scene
+    scene = run.record
     period = scene.forcing_period
     left, right, threshold = wall_events(run)
     # the linear response from rest beats at the difference of forcing and natural
@@ -195,23 +217,29 @@ def residual_share(probes, t_max: float | None = None) -> float:
 def first_periods_error(scene, probes, periods: float) -> float:
     keep = probes.times <= periods * scene.forcing_period + 1e-9
     values = {name: probes[name][keep] for name in ("eta_left", "eta_right")}
-    return scene.elevation_errors(probes.times[keep], values, order=2)["eta_left"]
+    return compare.elevation_errors(scene.tank_theory(), probes.times[keep], values,
+                                    order=2)["eta_left"]
 
 
 def describe(folder: Path, name: str) -> list[str]:
     directory = folder / name
     if not (directory / "summary.json").exists():
         return [f"{name}: not run"]
+    # the scene's own methods (tank_theory, wall_penetration) from the run's recorded case;
+    # its record too, for a run from before runs kept one
+    scene = recorded_case(directory).scene
     run = RunView(directory)
-    scene, probes, summary = run.scene, run.probes, run.directory.summary()
+    if "scene_record" not in run.metadata:
+        run = RunView(directory, record=scene.recorded_values())
+    probes, summary = run.probes, run.directory.summary()
     lines = [f"{name}: L/dx = {scene.resolution}, h/dx = {scene.scheme.h_ratio:g}, "
              f"h/L = {scene.filling:g}, "
              f"T/T1 = {scene.forcing_period / scene.natural_period:.4g}, status "
              f"{summary['status']}, t = {summary['t'] / scene.forcing_period:.3g} periods",
              cost_line(run)]
     if name.startswith("natural"):
-        decays = [scene.free_decay(probes.times, probes[wall]) for wall in ("eta_left",
-                                                                            "eta_right")]
+        decays = [compare.free_decay(probes.times, probes[wall], scene.depth,
+                                     scene.natural_period) for wall in ("eta_left", "eta_right")]
         periods = decays[0]["periods_measured"]
         energy = fluid_energy(probes)
         # the mode's energy at rest: rho g a^2 L / 4 for a cos(pi x / L)
@@ -230,12 +258,14 @@ def describe(folder: Path, name: str) -> list[str]:
                   f"{probes['wall_work'][-1]:+.4g} J/m (mode energy {mode:.4g} J/m)"]
     elif name.startswith(("linear", "second")):
         walls = {wall: probes[wall] for wall in ("eta_left", "eta_right")}
-        errors = {(order, zeroed): scene.elevation_errors(probes.times, walls, order, zeroed)
+        theory = scene.tank_theory()
+        errors = {(order, zeroed): compare.elevation_errors(theory, probes.times, walls, order,
+                                                            zeroed)
                   for order in (1, 2) for zeroed in (False, True)}
-        amplitudes = scene.linear_amplitudes()
-        force = scene.linear_force_error(probes.times, probes["force_x"])
-        odd = scene.linear_antisymmetric_error(probes.times, walls)
-        even = [scene.second_order_symmetric_error(probes.times, walls, zeroed)
+        amplitudes = theory.steady_amplitudes()
+        force = compare.force_error(theory, probes.times, probes["force_x"])
+        odd = compare.antisymmetric_error(theory, probes.times, walls)
+        even = [compare.symmetric_error(theory, probes.times, walls, zeroed)
                 for zeroed in (False, True)]
         symmetric = 0.5 * (probes["eta_left"] + probes["eta_right"]) - scene.depth
 
@@ -259,12 +289,13 @@ def describe(folder: Path, name: str) -> list[str]:
                   f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
     elif name.startswith("violent"):
         ten = 10 * scene.forcing_period + 1e-9
-        lines += [penetration_line(run), *events_lines(run),
+        lines += [penetration_line(run, scene), *events_lines(run),
                   f"  energy residual max|R| / max|W|: {residual_share(probes, ten):.4f} over "
                   f"the first 10 periods, {residual_share(probes):.4f} over the run"]
     elif name.startswith("roll"):
         theta = np.degrees(probes["body_theta"])
-        lines += [f"  roll {theta.min():.3f} .. {theta.max():.3f} degrees", penetration_line(run),
+        lines += [f"  roll {theta.min():.3f} .. {theta.max():.3f} degrees",
+                  penetration_line(run, scene),
                   f"  energy residual max|R| / max|W| = {residual_share(probes):.4f}"]
     return lines
 
@@ -276,14 +307,27 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--report-only", action="store_true")
     parser.add_argument("--report", type=Path,
-                        default=Path("validation/sloshing/reference_output/sloshing_validation.txt"))
+                        default=Path("validation/sloshing/reference_output/"
+                                     "sloshing_validation.txt"))
+    parser.add_argument("--quick", action="store_true",
+                        help="one tiny run a family (seconds), then the report")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the runs (DIR/runs) and the report, instead of --runs "
+                             "and --report (quick: default runs/validation/sloshing_validation)")
     args = parser.parse_args(argv)
-    names = [name for name in RUNS if not args.only or name.startswith(tuple(args.only))]
+    runs = RUNS
+    if args.quick:
+        runs, args.threads = QUICK_RUNS, 1
+        args.out = args.out or Path("runs/validation/sloshing_validation")
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        args.runs, args.report = args.out / "runs", args.out / "sloshing_validation.txt"
+    names = [name for name in runs if not args.only or name.startswith(tuple(args.only))]
     set_threads(args.threads)
     if not args.report_only:
-        run_all(args.runs, names)
+        run_all(args.runs, names, runs, again=args.quick)
     lines = ["# Sloshing validation (validation/sloshing/sloshing_validation.py)", ""]
-    for name in RUNS:
+    for name in runs:
         lines += describe(args.runs, name)
     text = "\n".join(lines) + "\n"
     print(text)

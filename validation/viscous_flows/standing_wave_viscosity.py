@@ -1,6 +1,7 @@
-"""The viscosity a run has, read from the decay of a standing wave (issue 13, check 4).
+"""The viscosity a run has, read from the decay of a standing wave.
 
     python validation/viscous_flows/standing_wave_viscosity.py [--coarsest H/dx] [--threads 1]
+    python validation/viscous_flows/standing_wave_viscosity.py --quick [--out DIR]
 
 The standing wave k H = pi, eps = 0.1 of pysph_f.scenes.StandingWave (L = 1 m, H = 0.5 m),
 run for 5 periods; the viscosity is read from the decay of its kinetic energy's peaks,
@@ -18,7 +19,12 @@ runs at each resolution:
   Euler equations, as an equivalent viscosity and Reynolds number.
 
 Output: a table on stdout and in reference_output/standing_wave_viscosity.txt, and the
-energy histories against the analytic decay in reference_output/standing_wave_viscosity.png.
+energy histories against the analytic decay in reference_output/standing_wave_viscosity.png
+(with --out, in DIR).
+
+--quick runs every variant at H/dx = 6 alone for 2.5 periods (seconds), into DIR (default
+runs/validation/standing_wave_viscosity): it shows that the script works, not what the
+viscosities are.
 """
 
 from __future__ import annotations
@@ -35,6 +41,8 @@ from pysph_f.core.scheme import Scheme
 from pysph_f.scenes import StandingWave
 
 REYNOLDS = 250.0
+QUICK_RESOLUTION = 6
+QUICK_PERIODS = 2.5     # five energy peaks: the fewest the decay's fit takes, and one more
 
 #: label -> (scheme changes, resolutions H/dx); "nu" marks the runs with the physical
 #: viscosity of REYNOLDS. The finest runs are kept to the variants that need them.
@@ -53,12 +61,12 @@ def physical_viscosity(wave: StandingWave) -> float:
     return wave.reynolds_of(REYNOLDS)
 
 
-def run(resolution: int, changes: dict) -> dict:
+def run(resolution: int, changes: dict, periods: float = StandingWave.t_end_periods) -> dict:
     changes = dict(changes)
     base = StandingWave(resolution=resolution)
     if changes.pop("nu", False):
         changes["viscosity"] = physical_viscosity(base)
-    wave = StandingWave(resolution=resolution, scheme=Scheme(**changes))
+    wave = StandingWave(resolution=resolution, t_end_periods=periods, scheme=Scheme(**changes))
     solver = wave.solver()
     started = time.perf_counter()
     solver.advance_to(wave.default_t_end)
@@ -117,10 +125,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--report", type=Path,
                         default=Path(__file__).parent / "reference_output"
                         / "standing_wave_viscosity.txt")
+    parser.add_argument("--quick", action="store_true",
+                        help=f"a seconds-long version: every variant at H/dx {QUICK_RESOLUTION} "
+                             f"for {QUICK_PERIODS:g} periods")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report and the figure (instead of --report; "
+                             "quick: default runs/validation/standing_wave_viscosity)")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.out = args.out or Path("runs/validation/standing_wave_viscosity")
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        args.report = args.out / "standing_wave_viscosity.txt"
     set_threads(args.threads)
+    periods = QUICK_PERIODS if args.quick else StandingWave.t_end_periods
     nu = physical_viscosity(StandingWave())
-    lines = [f"# standing wave kH = pi, eps = 0.1, L = 1 m, H = 0.5 m, 5 periods; Re = "
+    lines = [f"# standing wave kH = pi, eps = 0.1, L = 1 m, H = 0.5 m, {periods:g} periods; Re = "
              f"{REYNOLDS:g} means nu = {nu:.4e} m^2/s",
              "# nu read from the decay of the kinetic energy's peaks; T against linear "
              "theory", ""]
@@ -129,10 +149,10 @@ def main(argv: list[str] | None = None) -> int:
     for label, (changes, resolutions) in VARIANTS.items():
         lines.append(label)
         print(label, flush=True)
-        for resolution in resolutions:
+        for resolution in ((QUICK_RESOLUTION,) if args.quick else resolutions):
             if args.coarsest and resolution > args.coarsest:
                 continue
-            result = run(resolution, changes)
+            result = run(resolution, changes, periods)
             runs[(label, resolution)] = result
             wave = result["wave"]
             measured = result["viscosity"]
@@ -144,7 +164,8 @@ def main(argv: list[str] | None = None) -> int:
                 against = (f"equivalent Re {wave.reynolds_of(measured):.0f}"
                            if measured > 0 else "no decay")
             line = (f"  H/dx {resolution:3d}: nu measured {measured:.4e} m^2/s ({against}); "
-                    f"period {result['period']:.5f} s ({100 * (result['period'] / wave.period - 1):+.2f} % "
+                    f"period {result['period']:.5f} s "
+                    f"({100 * (result['period'] / wave.period - 1):+.2f} % "
                     f"of T); {result['particles']} particles, {result['steps']} steps, "
                     f"{result['wall_s']:.0f} s, {result['rate'] / 1e6:.2f} M particle-steps/s")
             lines.append(line)

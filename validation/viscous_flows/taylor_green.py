@@ -1,7 +1,8 @@
-"""The Taylor-Green vortex at Re = 100 against the exact decay (issue 13, check 2).
+"""The Taylor-Green vortex at Re = 100 against the exact decay.
 
     python validation/viscous_flows/taylor_green.py [--resolutions 50 100 200] [--h-ratios 2 3]
                                       [--shifting delta_plus off] [--append] [--threads 1]
+    python validation/viscous_flows/taylor_green.py --quick [--out DIR]
 
 pysph_f.scenes.TaylorGreen (L = 1 m, U = 1 m/s, c0 = 10 U, the Monaghan-Cleary viscous
 term, no artificial viscosity, Antuono density diffusion) to t U / L = 1, at each
@@ -12,7 +13,12 @@ field's relative L2 error against the exact field (a norm, from which an order c
 read where the energy's error changes sign), the mean pressure
 (exactly 0) and the particles' volume sum (exactly L^2): the last two show the lattice's
 failure mode, a divergence biased by the stretched lattice. Output: a table on stdout
-and in reference_output/taylor_green.txt.
+and in reference_output/taylor_green.txt (with --out, DIR/taylor_green.txt). About an
+hour at the default resolutions on one thread.
+
+--quick runs the same table at 12^2 and 16^2 particles, h/dx 2, both shiftings (a few
+seconds), into DIR (default runs/validation/taylor_green): it shows that the script
+works, not how accurate the scheme is.
 """
 
 from __future__ import annotations
@@ -29,6 +35,7 @@ from pysph_f.scenes import TaylorGreen
 
 REYNOLDS = 100.0
 TIMES = (0.2, 0.5, 1.0)
+QUICK = {"resolutions": [12, 16], "h_ratios": [2.0]}
 
 
 def scheme(h_ratio: float, shifting: str) -> Scheme:
@@ -61,7 +68,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--report", type=Path,
                         default=Path(__file__).parent / "reference_output" / "taylor_green.txt")
+    parser.add_argument("--quick", action="store_true",
+                        help="a seconds-long version at 12^2 and 16^2 particles, h/dx 2")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (instead of --report; quick: default "
+                             "runs/validation/taylor_green)")
     args = parser.parse_args(argv)
+    if args.quick:
+        vars(args).update(QUICK)
+        args.out = args.out or Path("runs/validation/taylor_green")
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        args.report = args.out / "taylor_green.txt"
     set_threads(args.threads)
     lines = [f"# Taylor-Green vortex, Re = {REYNOLDS:g}, c0 = 10 U, Monaghan-Cleary viscosity, "
              "Antuono diffusion, no artificial viscosity",
@@ -78,7 +96,8 @@ def main(argv: list[str] | None = None) -> int:
             print(label, flush=True)
             for resolution in args.resolutions:
                 result = run(resolution, h_ratio, shifting)
-                cells = [f"t {t:g}: KE {100 * r['energy']:+.2f} %, u_max {100 * r['speed']:+.2f} %, "
+                cells = [f"t {t:g}: KE {100 * r['energy']:+.2f} %, "
+                         f"u_max {100 * r['speed']:+.2f} %, "
                          f"u field {100 * r['velocity']:.2f} %, "
                          f"p mean {r['mean_pressure']:+.3f}, volume {r['volume']:+.1e}"
                          for t, r in result["rows"].items()]
