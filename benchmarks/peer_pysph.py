@@ -19,7 +19,7 @@ each of our variants needs for it, interpolated log-log between our runs, and ou
 
 PySPH is never a dependency of pysph_f: it lives in its own virtual environment, and
 benchmarks/pysph_dam_break_driver.py is run by that interpreter (see
-benchmarks/README.md for the commands that create it).
+its docstring below and docs/performance.md for the commands that create it).
 
     python benchmarks/peer_pysph.py [--pysph-python /tmp/pysph_venv/bin/python]
         [--dx 0.04 0.03] [--repeat 3] [--threads 2] [--csv benchmarks/results/peer_pysph.csv]
@@ -50,8 +50,8 @@ import numpy as np
 
 from pysph_f import Scheme, set_threads, threads
 from pysph_f.io.reference import load_reference
+from pysph_f.metrics.dam_break import front_error
 from pysph_f.scenes import DamBreak
-from pysph_f.scenes.dam_break import front_error
 from pysph_f.studies.error_vs_time.measures import CONVERGED_FRONT
 
 HERE = Path(__file__).resolve().parent
