@@ -3,10 +3,16 @@
 carry ``slow`` as well and are left out of the default suite (``pytest -m slow`` runs
 them)."""
 
+import os
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+# the suite runs in one worker process per core (pytest-xdist, -n auto): a solver on
+# more than one OpenMP thread would only wait on the other worker's
+if "PYTEST_XDIST_WORKER" in os.environ:
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 LAYERS = ("unit", "integration", "validation")
 

@@ -35,15 +35,8 @@ from pysph_f.cli.commands import LINE_LIMIT, main
 from pysph_f.core import limits
 from pysph_f.io.toml_writer import toml_value
 from pysph_f.run import restart_run, size as run_size, start_run
-from pysph_f.scenes import (
-    DamBreak,
-    HydrostaticTank,
-    SloshingTank,
-    base,
-    dam_break,
-    hydrostatic,
-    sloshing,
-)
+from pysph_f.scenes import (DamBreak, HydrostaticTank, SloshingTank, base, dam_break,
+                            hydrostatic, sloshing)
 
 GENERATED: Counter = Counter()
 CLASSES = ("numbers", "size", "files", "overwrite")

@@ -4,6 +4,7 @@ The timings themselves belong to `pysph-f bench`, not to these tests."""
 import json
 
 import numpy as np
+import pytest
 from cli_helpers import pysph_f
 
 from pysph_f.core.scheme import Scheme
@@ -79,9 +80,20 @@ def test_hydrostatic_measure_against_the_exact_pressure():
 
 
 def test_sloshing_measure_against_linear_theory():
-    """Small sway at T = 1.3 T1, 4 periods, default scheme: the RMS wall-elevation error
-    against the linear modal solution, over the linear amplitude, is below 0.2 at
-    L/dx = 50 (0.155 measured) and below 0.7 of its L/dx = 25 value (0.274 measured)."""
+    """Small sway at T = 1.3 T1, 4 periods, default scheme, at the bench's coarsest
+    L/dx = 25: the RMS wall-elevation error against the linear modal solution, over the
+    linear amplitude, is below 0.35 (0.274 measured). The error is not monotonic in
+    L/dx at this scale (0.274 / 0.169 / 0.286 / 0.167 at L/dx 25 / 28 / 30 / 35), so its
+    convergence is held at the bench's 25 and 50, in the slow test below."""
+    result = run_measure("sloshing", 25, Scheme())
+    assert result["steps"] > 0
+    assert 0 < result["error"] < 0.35
+
+
+@pytest.mark.slow
+def test_sloshing_measure_against_linear_theory_at_the_bench_resolutions():
+    """The same at the bench's L/dx 25 and 50: below 0.2 at L/dx = 50 (0.155 measured)
+    and below 0.7 of its L/dx = 25 value (0.274 measured)."""
     coarse = run_measure("sloshing", 25, Scheme())
     fine = run_measure("sloshing", 50, Scheme())
     assert fine["steps"] > coarse["steps"] > 0
@@ -91,10 +103,23 @@ def test_sloshing_measure_against_linear_theory():
 
 def test_taylor_green_measure_scores_shifting_against_the_exact_field():
     """Reference: the exact Taylor-Green field at t U / L = 1, Re = 100 (the measure adds
-    the physical viscosity to the variant's scheme). Without shifting the lattice breaks
-    into lines at 50^2 (velocity error 0.65, kinetic energy -87 % measured); delta-plus
-    shifting keeps it (0.18, -33 %). Tolerance: shifting at most half the error without
-    it, and both energies below the exact decay (the scheme only adds dissipation)."""
+    the physical viscosity to the variant's scheme), at 32^2: delta-plus shifting keeps
+    the lattice where it breaks without (velocity error 0.23 with it, 0.41 without;
+    kinetic energy -40 % and -65 % measured). Tolerance: shifting at most 0.65 of the
+    error without it, and both energies below the exact decay (the scheme only adds
+    dissipation). 50^2 is the slow test below."""
+    plain = run_measure("taylor_green", 32, Scheme())
+    shifted = run_measure("taylor_green", 32, Scheme(shifting="delta_plus"))
+    assert 0 < shifted["error"] < 0.65 * plain["error"]
+    assert -1 < plain["energy_error"] < shifted["energy_error"] < 0
+
+
+@pytest.mark.slow
+def test_taylor_green_measure_at_the_bench_resolution():
+    """The same at 50^2: without shifting the lattice breaks into lines (velocity error
+    0.65, kinetic energy -87 % measured); delta-plus shifting keeps it (0.18, -33 %).
+    Tolerance: shifting at most half the error without it, and both energies below the
+    exact decay."""
     plain = run_measure("taylor_green", 50, Scheme())
     shifted = run_measure("taylor_green", 50, Scheme(shifting="delta_plus"))
     print(f"50^2: velocity error {plain['error']:.3f} without shifting, "

@@ -10,6 +10,8 @@ import h5py
 import pytest
 from cli_helpers import TINY, pysph_f
 
+from pysph_f.cli import main
+
 BAD_FILES = {
     "unknown_key.toml": '[case]\nscene = "hydrostatic"\n[scene]\ndept = 1.0\n',
     "unknown_table.toml": '[case]\nscene = "hydrostatic"\n[solver]\ncfl = 0.2\n',
@@ -85,12 +87,32 @@ def assert_one_line_error(result, key, reason):
     assert result.stdout == ""
 
 
+def run_in_process(arguments, capsys) -> subprocess.CompletedProcess:
+    """``pysph-f ARGUMENTS`` in this process (the command line's own code, without a
+    Python start for each case), as a CompletedProcess."""
+    try:
+        returncode = main(list(arguments))
+    except SystemExit as stop:      # argparse's usage errors
+        returncode = stop.code
+    captured = capsys.readouterr()
+    return subprocess.CompletedProcess(arguments, returncode, captured.out, captured.err)
+
+
 @pytest.mark.parametrize("arguments, key, reason",
                          [case[1:] for case in BAD_CASES], ids=[case[0] for case in BAD_CASES])
-def test_bad_case_is_refused_before_running(bad_case_folder, arguments, key, reason):
-    result = pysph_f("run", *arguments, cwd=bad_case_folder)
+def test_bad_case_is_refused_before_running(bad_case_folder, arguments, key, reason, capsys,
+                                            monkeypatch):
+    monkeypatch.chdir(bad_case_folder)
+    result = run_in_process(["run", *arguments], capsys)
     assert_one_line_error(result, key, reason)
     assert not (bad_case_folder / "runs").exists(), "nothing may be written for a bad case"
+
+
+def test_a_bad_case_ends_the_process_with_one_line(bad_case_folder):
+    """The same through a real process: exit status 2, one line, nothing written."""
+    result = pysph_f("run", "unknown_key.toml", cwd=bad_case_folder)
+    assert_one_line_error(result, "scene.dept", "unknown key; did you mean depth")
+    assert not (bad_case_folder / "runs").exists()
 
 
 def test_bad_command_line_is_one_line(tmp_path):

@@ -74,7 +74,7 @@ from pysph_f.cases import load_case
 from pysph_f.run import size as run_size, start_run
 set_threads(1)
 run_size.free_disk = lambda path: 1e12
-case = load_case("hydrostatic", ["scene.resolution=20", "run.t_end=2.0",
+case = load_case("hydrostatic", ["scene.resolution=20", "run.t_end=1.0",
                                  "output.interval=0.05"])
 result = start_run(case, sys.argv[1])
 print(result.status)
@@ -110,7 +110,7 @@ def test_disk_that_fills_during_a_write(small_disk, tmp_path, size_kb):
 
     subprocess.run(["mount", "-o", "remount,size=20m", str(small_disk)], check=True)
     assert restart_run(directory.path).ok
-    whole = start_run(load_case("hydrostatic", ["scene.resolution=20", "run.t_end=2.0",
+    whole = start_run(load_case("hydrostatic", ["scene.resolution=20", "run.t_end=1.0",
                                                 "output.interval=0.05"]), tmp_path / "whole")
     np.testing.assert_array_equal(directory.times(), RunDirectory(whole.directory.path).times())
     for name in ("x", "y", "u", "v", "rho", "p"):

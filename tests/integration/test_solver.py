@@ -4,22 +4,9 @@ thread control and prescribed body motion."""
 import numpy as np
 import pytest
 
-from pysph_f import (
-    BODY,
-    FLUID,
-    WALL,
-    CaseError,
-    Domain,
-    HarmonicMotion,
-    NonFiniteStateError,
-    ParticleLeftDomainError,
-    ParticleSet,
-    Probe,
-    Scheme,
-    Solver,
-    set_threads,
-    threads,
-)
+from pysph_f import (BODY, FLUID, WALL, CaseError, Domain, HarmonicMotion, NonFiniteStateError,
+                     ParticleLeftDomainError, ParticleSet, Probe, Scheme, Solver, set_threads,
+                     threads)
 from pysph_f.geometry.lattice import block
 
 

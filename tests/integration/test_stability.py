@@ -10,20 +10,44 @@ import pytest
 from pysph_f.cli import main
 from pysph_f.studies import stability
 
+#: the quick cases the default suite runs (seconds each); the quick sloshing CFL sweep,
+#: violent impact and rotating patch take a minute together: the slow test runs them
+QUICK_SUBSET = ["long_hydrostatic", "perturbed_start_0.1", "perturbed_start_0.2",
+                "cfl_sweep", "ladder_hydrostatic", "ladder_rotating-patch",
+                "unstable_on_purpose"]
 
-def test_quick_suite_writes_its_report(tmp_path):
-    results = stability.run_stability(tmp_path, quick=True, echo=lambda line: None)
-    assert [result.case for result in results] == stability.case_names(quick=True)
-    rows = list(csv.DictReader(open(tmp_path / "stability.csv", encoding="utf-8")))
-    assert [row["case"] for row in rows] == stability.case_names(quick=True)
-    report = (tmp_path / "report.txt").read_text()
+
+def check_report(folder, results, names):
+    """The suite's CSV and report hold every case run, each with its criterion, its
+    measurement, its verdict and its figure."""
+    assert [result.case for result in results] == names
+    rows = list(csv.DictReader(open(folder / "stability.csv", encoding="utf-8")))
+    assert [row["case"] for row in rows] == names
+    report = (folder / "report.txt").read_text()
     for result in results:
         assert result.criterion and result.measured
         assert f"{result.case}: {'PASS' if result.passed else 'FAIL'}" in report
         if result.figure:
-            assert (tmp_path / result.figure).is_file()
+            assert (folder / result.figure).is_file()
+
+
+def test_quick_cases_write_their_report(tmp_path):
+    assert set(QUICK_SUBSET) <= set(stability.case_names(quick=True))
+    results = stability.run_stability(tmp_path, quick=True, only=QUICK_SUBSET,
+                                      echo=lambda line: None)
+    check_report(tmp_path, results, QUICK_SUBSET)
     passed = {result.case: result.passed for result in results}
-    # still water stays still, and no CFL up to 0.4 blows up or writes NaN, even small
+    # still water stays still, no CFL up to 0.4 blows up or writes NaN, even small, and
+    # the run unstable on purpose stops with a typed error and a finite last state
+    assert passed["long_hydrostatic"] and passed["cfl_sweep"] and passed["unstable_on_purpose"]
+
+
+@pytest.mark.slow
+def test_quick_suite_writes_its_report(tmp_path):
+    """`pysph-f stability --quick`, every case."""
+    results = stability.run_stability(tmp_path, quick=True, echo=lambda line: None)
+    check_report(tmp_path, results, stability.case_names(quick=True))
+    passed = {result.case: result.passed for result in results}
     assert passed["long_hydrostatic"] and passed["cfl_sweep"]
 
 
@@ -50,6 +74,7 @@ KNOWN_FAILING: dict[str, str] = {}
     pytest.param(name, marks=pytest.mark.xfail(strict=True, reason=KNOWN_FAILING[name]))
     if name in KNOWN_FAILING else name for name in stability.all_names()])
 def test_full_stability_case(name, tmp_path):
-    """`pysph-f stability`: the case meets its criterion (pysph_f/studies/stability.py states each)."""
+    """`pysph-f stability`: the case meets its criterion (pysph_f/studies/stability.py
+    states each)."""
     [result] = stability.run_stability(tmp_path, only=[name], echo=print)
     assert result.passed, result.measured

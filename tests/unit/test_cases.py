@@ -6,14 +6,8 @@ import tomllib
 import pytest
 
 from pysph_f import CaseError, Scheme
-from pysph_f.cases import (
-    builtin_cases,
-    case_from_document,
-    coerce,
-    load_case,
-    parse_override,
-    scene_classes,
-)
+from pysph_f.cases import (builtin_cases, case_from_document, coerce, load_case,
+                           parse_override, scene_classes)
 from pysph_f.scenes import HydrostaticTank
 
 

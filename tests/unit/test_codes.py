@@ -9,16 +9,9 @@ import pytest
 from pysph_f import _codes, _core
 from pysph_f.core import motion, probes
 from pysph_f.core.particles import INT_FIELDS, KIND_NAMES, REAL_FIELDS
-from pysph_f.core.scheme import (
-    DIFFUSION_FORMS,
-    KERNEL_SUPPORT,
-    KERNELS,
-    REINIT_FORMS,
-    SHIFTING_FORMS,
-    TENSILE_CONTROLS,
-    VISCOUS_FORMS,
-    WALL_CONDITIONS,
-)
+from pysph_f.core.scheme import (DIFFUSION_FORMS, KERNEL_SUPPORT, KERNELS, REINIT_FORMS,
+                                 SHIFTING_FORMS, TENSILE_CONTROLS, VISCOUS_FORMS,
+                                 WALL_CONDITIONS)
 from pysph_f.errors import STATUS_ERRORS, STATUS_STOP_REQUESTED
 from pysph_f.geometry.deforming_section import LAW_SECTION
 from pysph_f.scenes import HydrostaticTank

@@ -9,15 +9,8 @@ import numpy as np
 import pytest
 
 from pysph_f.errors import CaseError
-from pysph_f.geometry.hulls import (
-    DTMB5415_DRAFT,
-    DTMB5415_LPP,
-    DTMB5415_SECTIONS,
-    DTMB5415_WATERLINE,
-    OffsetsHull,
-    WedgeBow,
-    WigleyHull,
-)
+from pysph_f.geometry.hulls import (DTMB5415_DRAFT, DTMB5415_LPP, DTMB5415_SECTIONS,
+                                    DTMB5415_WATERLINE, OffsetsHull, WedgeBow, WigleyHull)
 from pysph_f.io.reference import load_reference
 
 

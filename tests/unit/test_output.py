@@ -12,17 +12,8 @@ import numpy as np
 import pytest
 
 from pysph_f import FLUID, WALL, ParticleSet, Probe, ProbeSeries
-from pysph_f.io import (
-    Checkpoint,
-    SnapshotWriter,
-    read_checkpoint,
-    read_metadata,
-    read_probes,
-    read_step,
-    step_times,
-    write_checkpoint,
-    write_xdmf,
-)
+from pysph_f.io import (Checkpoint, SnapshotWriter, read_checkpoint, read_metadata,
+                        read_probes, read_step, step_times, write_checkpoint, write_xdmf)
 from pysph_f.io.h5part import FIELDS
 from pysph_f.io.probe_csv import read_probe_csv, write_probe_csv
 from pysph_f.io.toml_writer import toml_text

@@ -5,12 +5,8 @@ spray."""
 import numpy as np
 import pytest
 
-from pysph_f.metrics.surface_topology import (
-    SurfaceGrid,
-    breaking_events,
-    find_breaking_events,
-    surface_topology,
-)
+from pysph_f.metrics.surface_topology import (SurfaceGrid, breaking_events,
+                                              find_breaking_events, surface_topology)
 
 DX = 0.01
 GRID = SurfaceGrid(0.0, -0.5, DX, 100, 100)     # y in [0, 1], z in [-0.5, 0.5]

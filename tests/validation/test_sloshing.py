@@ -8,18 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from pysph_f import (
-    BODY,
-    FLUID,
-    CaseError,
-    Domain,
-    HarmonicMotion,
-    ParticleSet,
-    Scheme,
-    Solver,
-    TabulatedMotion,
-    _core,
-)
+from pysph_f import (BODY, FLUID, CaseError, Domain, HarmonicMotion, ParticleSet, Scheme,
+                     Solver, TabulatedMotion, _core)
 from pysph_f.cases import load_case
 from pysph_f.core.particles import BODY as BODY_KIND
 from pysph_f.core.probes import Probe
@@ -208,7 +198,10 @@ def test_probes_fixed_in_a_tilted_tank_tilt_with_it():
 
 
 def test_loads_of_still_water_are_its_weight_and_do_no_work():
-    tank = SloshingTank(resolution=40, forcing="none", t_end_periods=0.2)
+    """Reference: the still water's weight, and no work from a tank at rest. Measured
+    from the lattice as built (no settling): a mean 5e-5 and at most 0.7 % off the
+    weight."""
+    tank = SloshingTank(resolution=40, forcing="none", t_end_periods=0.2, settle_periods=0.0)
     solver = tank.solver()
     solver.advance_to(tank.default_t_end)
     s = solver.series
@@ -276,11 +269,14 @@ def test_ramp_end_spike_only_with_the_half_cosine_ramp():
     a local cubic over 0.04 T, in the quarter period after the ramp's end, against the
     rigid-body force jump M (pi / T_r)^2 A / 2 = 107 N/m (measured: half-cosine 8.0,
     smoothstep 0.66 N/m)."""
-    after = {}
+    after, settled = {}, None
     for shape in ("smoothstep", "half_cosine"):
         tank = SloshingTank(resolution=30, ramp_periods=0.75, ramp_shape=shape,
                             t_end_periods=1.0)
-        solver = tank.solver(probe_interval=tank.forcing_period / 2000)
+        # the water settles in the tank at rest, the same for both ramps: once
+        settled = tank.initial_particles() if settled is None else settled
+        solver = tank.solver(probe_interval=tank.forcing_period / 2000,
+                             particles=settled.copy())
         solver.advance_to(tank.default_t_end)
         period = tank.forcing_period
         ramp_end, half = 0.75 * period, 0.02 * period

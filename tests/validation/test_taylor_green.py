@@ -69,7 +69,8 @@ def test_kinetic_energy_within_two_percent_at_100_squared_with_shifting():
     """The issue's criterion. Reference: exp(2 b t) at t U / L = 1. Tolerance: 2 % at
     100^2 with delta-plus shifting (h/dx 3); measured +0.07 % (-6.7 % at 50^2; at h/dx 2
     -0.8 % at 100^2, -30 % at 50^2). Without shifting the lattice breaks into lines at
-    the stagnation points: -3.8 % at 100^2, -53 % at 50^2 (validation/viscous_flows/taylor_green.py).
+    the stagnation points: -3.8 % at 100^2, -53 % at 50^2
+    (validation/viscous_flows/taylor_green.py).
     At h/dx 2 and 50^2 the stretched lattice's biased divergence drives the mean
     pressure to 1.1 rho U^2 by t U / L = 0.2 whatever the shifting."""
     errors = errors_at(vortex(100), 1.0)
@@ -84,9 +85,9 @@ def test_velocity_field_converges_with_shifting():
     particles (a norm: the kinetic energy's error changes sign between 50^2 and 100^2,
     so no order can be read from it). Delta-plus shifting, h/dx 3. Measured 3.68 / 0.26 /
     0.13 % at 50^2 / 100^2 / 200^2 (observed order 3.8, then 1.0; the 50^2 run is still
-    recovering from the lattice's stretching, validation/viscous_flows/taylor_green.py). Tolerance: the
-    error at least halves from 50^2 to 100^2 (first order at the least) and is below 1 %
-    at 100^2."""
+    recovering from the lattice's stretching, validation/viscous_flows/taylor_green.py).
+    Tolerance: the error at least halves from 50^2 to 100^2 (first order at the least)
+    and is below 1 % at 100^2."""
     coarse = errors_at(vortex(50), 1.0)["velocity"]
     fine = errors_at(vortex(100), 1.0)["velocity"]
     order = math.log2(coarse / fine)
