@@ -20,6 +20,7 @@ from pysph_f.cases import load_case
 from pysph_f.cli import main
 from pysph_f.core.motion import HarmonicMotion, TabulatedMotion, motion_from_record, motion_record
 from pysph_f.errors import CaseError
+from pysph_f.post import figures
 from pysph_f.post.run_view import RunView
 from pysph_f.run import restart_run, start_run
 
@@ -27,14 +28,16 @@ from pysph_f.run import restart_run, start_run
 #: the wedge bow at T/dx 10 to x/LPP 0.1
 WEDGE = ["scene.resolution=10", "scene.xi_end=0.1", "output.checkpoint_every=2"]
 
-#: post-processing in a process where the scenes and the case machinery are blocked
+#: post-processing in a process where the scenes and the case machinery are blocked;
+#: the figures every run gets read no record and are left out (other tests draw them)
 FIGURES_WITHOUT_SCENES = """
 import sys
 for blocked in ("pysph_f.scenes", "pysph_f.cases", "pysph_f.run", "pysph_f.studies"):
     sys.modules[blocked] = None          # any import of them raises ImportError
-from pysph_f.post.figures import make_figures
+from pysph_f.post import figures
+figures.GENERIC_FIGURES = {}
 for folder in sys.argv[1:]:
-    print(folder, *(path.name for path in make_figures(folder)))
+    print(folder, *(path.name for path in figures.make_figures(folder)))
 """
 
 
@@ -69,9 +72,12 @@ def test_figures_are_drawn_from_the_files_without_the_scenes(runs):
         assert expected <= drawn[str(runs / name)], name
 
 
-def test_a_run_without_a_record_is_plotted_from_its_recorded_case(runs, tmp_path):
+def test_a_run_without_a_record_is_plotted_from_its_recorded_case(runs, tmp_path,
+                                                                 monkeypatch):
     """A run folder from before the record: RunView says what is missing, and
-    `pysph-f plot` rebuilds the record from the recorded case and draws the figures."""
+    `pysph-f plot` rebuilds the record from the recorded case and draws the scene's
+    figures (the generic ones, which read no record, are left out)."""
+    monkeypatch.setattr(figures, "GENERIC_FIGURES", {})
     old = tmp_path / "old"
     subprocess.run(["cp", "-r", str(runs / "dam-break"), str(old)], check=True)
     with h5py.File(old / "snapshots.h5part", "a") as file:
