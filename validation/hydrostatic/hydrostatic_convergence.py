@@ -64,9 +64,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 20, 40])
     parser.add_argument("--t-end", type=float, default=10.0, help="t sqrt(g/H)")
     parser.add_argument("--threads", type=int, default=1)
-    parser.add_argument("--report", type=Path,
-                        default=Path("validation/hydrostatic/reference_output/"
-                                     "hydrostatic_convergence.txt"))
+    parser.add_argument("--report", type=Path,  # beside the script, from any folder
+                        default=Path(__file__).parent / "reference_output"
+                        / "hydrostatic_convergence.txt")
     parser.add_argument("--quick", action="store_true",
                         help="a seconds-long version at H/dx 4 and 8 to t sqrt(g/H) = 4")
     parser.add_argument("--out", type=Path, default=None,

@@ -307,8 +307,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--report-only", action="store_true")
     parser.add_argument("--report", type=Path,
-                        default=Path("validation/sloshing/reference_output/"
-                                     "sloshing_validation.txt"))
+                        default=Path(__file__).parent / "reference_output"
+                        / "sloshing_validation.txt")
     parser.add_argument("--quick", action="store_true",
                         help="one tiny run a family (seconds), then the report")
     parser.add_argument("--out", type=Path, default=None,
